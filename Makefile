@@ -9,7 +9,7 @@ PORT   ?= 8000
 # unresolved references included, fails.
 JB_FLAGS := --all --warningiserror --nitpick --keep-going
 
-.PHONY: venv browser book test serve lab app bench clean
+.PHONY: venv browser book test check serve lab app bench clean
 
 venv: $(STAMP)
 
@@ -36,7 +36,7 @@ $(VENDOR)/.fetched: Makefile
 	touch $@
 
 book: $(STAMP) $(VENDOR)/.fetched
-	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	PRR_PROGRESS=0 $(BIN)/jupyter-book build . $(JB_FLAGS)
 	@echo "The book is built: open $(CURDIR)/$(HTML)/index.html (or run 'make serve')."
 
 # The browser test drives Debian's chromium (never a downloaded browser build).
@@ -45,6 +45,10 @@ browser:
 
 test: $(STAMP) browser
 	$(BIN)/python -m pytest
+
+# The fast loop: unit tests, property tests and doctests; no book build, browser or app.
+check: $(STAMP)
+	$(BIN)/python -m pytest -m "not book and not app"
 
 serve: $(STAMP)
 	@test -f $(HTML)/index.html || $(MAKE) book

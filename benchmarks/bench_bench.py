@@ -2,22 +2,22 @@
 
 The whole comparison of Section V: four controller settings (PD+G with omega_c = 300,
 100 and no filter; PR+G), every bench effect on (`prr.hardware.Bench.paper()`), 25 s
-each, run by `prr.hardware.comparison`. Target: at most 3 s wall on a 2-core machine
+each, run by `prr.experiments.comparison`. Target: at most 3 s wall on a 2-core machine
 (best of two, warm).
 """
 import time
 
-from prr import hardware
+from prr import experiments
 
 TARGET = 3.0
 
 
 def main():
-    hardware.comparison(t_end=1.0)                 # warm: reference table, imports
+    experiments.comparison(t_end=1.0)                 # warm: reference table, imports
     times = []
     for _ in range(2):
         t0 = time.perf_counter()
-        runs = hardware.comparison(t_end=25.0)
+        runs = experiments.comparison(t_end=25.0)
         times.append(time.perf_counter() - t0)
     dt = min(times)
     ok = dt <= TARGET

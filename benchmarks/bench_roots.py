@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from prr import sigma, tuning
+from prr import regions, tuning
 from prr.quasipoly import QuasiPolynomial
 
 
@@ -30,7 +30,7 @@ def _line(name, value, unit, target):
 def main():
     g = tuning.paper_pr_gains()
     kP, d = float(g.kP[0]), float(g.damping[0])
-    opt = sigma.optimum(kP, d)
+    opt = regions.optimum(kP, d)
     ok = []
 
     # 1. rightmost roots of the PR quasi-polynomial, at and around the paper's gains
@@ -48,11 +48,11 @@ def main():
     kR = np.linspace(0, 2.75 * opt.kR, 200)
     T = np.linspace(0, 2.3 * opt.T, 200)
     ok.append(_line("200 x 200 spectral-abscissa map", _median_time(
-        lambda: sigma.spectral_abscissa_map(kP, d, kR, T), 3), "s", 3))
+        lambda: regions.spectral_abscissa_map(kP, d, kR, T), 3), "s", 3))
 
     # 3. analytic boundaries for one sigma
     ok.append(_line("analytic boundaries, one sigma", 1e3 * _median_time(
-        lambda: sigma.boundaries(kP, d, 0.8 * opt.sigma, 2.75 * opt.kR, 2.3 * opt.T), 50), "ms", 10))
+        lambda: regions.boundaries(kP, d, 0.8 * opt.sigma, 2.75 * opt.kR, 2.3 * opt.T), 50), "ms", 10))
 
     # 4. one slider update of the dashboard's figure
     try:

@@ -14,6 +14,8 @@ import pytest
 
 from conftest import ROOT, VISIBLE_PANE, Visit
 
+pytestmark = pytest.mark.app
+
 
 def free_port():
     with socket.socket() as s:

@@ -10,7 +10,7 @@ import nbformat
 import pytest
 
 from conftest import HTML, ROOT, toc_files
-from prr import tuning
+from prr import decay, tuning
 
 
 def page_text(name):
@@ -107,7 +107,7 @@ def test_assumptions_page_states_the_achieved_decay_rate_beside_sigma(built):
                           rf"{re.escape(sigma)} 1/s", text)
         assert found, joint
         assert 0 < float(found.group(1)) < 0.2 * g.sigma[joint - 1]
-        plain = hardware.achieved_decay_rate(g.kP[joint - 1], g.kR[joint - 1], g.T[joint - 1], 0.0)
+        plain = decay.achieved_decay_rate(g.kP[joint - 1], g.kR[joint - 1], g.T[joint - 1], 0.0)
         assert f"{plain:.2f} 1/s for joint {joint}" in text
 
 

@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from prr import cli, tuning
+from prr import cli, experiments, tuning
 
 PRR = os.path.join(os.path.dirname(sys.executable), "prr")
 
@@ -81,7 +81,7 @@ def test_simulate_options_change_the_bench(capsys):
     from prr import params
     enc = params.Encoder(ppr=1000)
     bench = hardware.Bench.paper(encoder=enc, noise=hardware.BENCH_NOISE_COUNTS * enc.resolution, saturation=None)
-    expected = metrics.summary(bench.simulate(bench.pd(None), 2.0))
+    expected = metrics.summary(experiments.run(bench, bench.pd(None), 2.0))
     assert data["isi"] == pytest.approx(expected["isi"], rel=1e-12)
 
 
@@ -99,7 +99,7 @@ def test_figures_writes_figures_3_to_18(tmp_path):
     names = sorted(p.name for p in out.iterdir())
     assert names == [f"fig{n:02d}.png" for n in range(3, 19)]
     assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names)
-    assert "16/16" in result.stderr and "Traceback" not in result.stderr
+    assert result.stderr == ""           # no progress bar into a pipe or a log
 
 
 @pytest.mark.parametrize("args, message", [

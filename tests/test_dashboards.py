@@ -10,7 +10,7 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
-from prr import tuning
+from prr import experiments, tuning
 
 
 def run_in_kernel(*sources):
@@ -53,7 +53,7 @@ def test_tracking_dashboard_follows_its_sliders():
 
     nu = params.PAPER_PR.nu
     bench = hardware.Bench.paper(encoder=params.Encoder(ppr=2500), viscous=(0.0, 0.0))
-    pd, pr = bench.simulate([bench.pd(100.0, gains=tuning.pd_gains(nu, 0.5)),
+    pd, pr = experiments.run(bench, [bench.pd(100.0, gains=tuning.pd_gains(nu, 0.5)),
                              bench.pr(gains=tuning.pr_gains(nu, 0.5, 196.0))], 2.0)
     assert result["label"] != result["first"]
     for name, run in (("PD+G", pd), ("PR+G", pr)):

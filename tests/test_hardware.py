@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from prr import error_dynamics, hardware, params, tuning
+from prr import decay, error_dynamics, experiments, hardware, params, tuning
 from prr.control import PRG
 from prr.hardware import Actuator, Bench, EncoderReading, Friction
 from prr.simulate import simulate
@@ -17,7 +17,7 @@ LIMITS = np.array(params.ACTUATORS.tau_max)
 @pytest.fixture(scope="module")
 def bench_runs():
     """The four settings on the full bench over the first move (1.5 s to 3 s)."""
-    return hardware.comparison(t_end=3.0)
+    return experiments.comparison(t_end=3.0)
 
 
 def test_quantized_readings_are_whole_counts_within_half_a_count():
@@ -41,7 +41,7 @@ def test_default_encoder_is_300_ppr_x4():
 
 def test_ideal_bench_is_the_plain_simulation():
     assert Bench().seams() == {"measure": None, "actuate": None, "friction": None}
-    a, b = Bench().simulate(PRG(), t_end=2.0), simulate(PRG(), t_end=2.0)
+    a, b = experiments.run(Bench(), PRG(), t_end=2.0), simulate(PRG(), t_end=2.0)
     np.testing.assert_array_equal(a.q, b.q)
 
 
@@ -61,17 +61,17 @@ def test_bench_runs_measure_whole_counts_and_stay_within_the_limits(bench_runs):
 
 def test_noise_is_seeded_and_deterministic():
     bench = Bench(encoder=params.ENCODER, noise=RES)
-    a = bench.simulate(bench.pd(), t_end=1.0)
-    b = bench.simulate(bench.pd(), t_end=1.0)
+    a = experiments.run(bench, bench.pd(), t_end=1.0)
+    b = experiments.run(bench, bench.pd(), t_end=1.0)
     np.testing.assert_array_equal(a.tau, b.tau)
-    c = Bench(encoder=params.ENCODER, noise=RES, seed=1).simulate(bench.pd(), t_end=1.0)
+    c = experiments.run(Bench(encoder=params.ENCODER, noise=RES, seed=1), bench.pd(), t_end=1.0)
     assert not np.array_equal(a.q_measured, c.q_measured)
-    noise = Bench(noise=1e-3).simulate(PRG(), t_end=1.0)
+    noise = experiments.run(Bench(noise=1e-3), PRG(), t_end=1.0)
     assert np.std(noise.q_measured - noise.q) == pytest.approx(1e-3, rel=0.05)
 
 
 def test_computation_delay_applies_the_previous_command():
-    run = Bench(computation_delay=1).simulate(PRG(), t_end=2.0)
+    run = experiments.run(Bench(computation_delay=1), PRG(), t_end=2.0)
     np.testing.assert_array_equal(run.tau[1:], run.tau_cmd[:-1])
     act = Actuator(None, delay=1)
     assert act(0.0, 1.0, 2.0) == (1.0, 2.0) and act(0.001, 3.0, 4.0) == (1.0, 2.0)
@@ -92,7 +92,7 @@ def test_friction_slows_a_free_swing():
 
 
 def test_delay_rounding_reports_whole_samples():
-    r1, r2 = hardware.delay_rounding()
+    r1, r2 = decay.delay_rounding()
     g = tuning.paper_pr_gains()
     assert (r1.samples, r2.samples) == (26, 29)
     for r, T in zip((r1, r2), g.T):
@@ -105,28 +105,28 @@ def test_delay_rounding_reports_whole_samples():
 def test_decay_rate_at_the_design_damping_is_sigma_star():
     g = tuning.paper_pr_gains()
     for j in range(2):
-        rate = hardware.achieved_decay_rate(g.kP[j], g.kR[j], g.T[j], g.damping[j])
+        rate = decay.achieved_decay_rate(g.kP[j], g.kR[j], g.T[j], g.damping[j])
         assert rate == pytest.approx(g.sigma[j], rel=1e-4)
 
 
 def test_decay_rate_without_damping_matches_the_simulated_scalar_loop():
     g = tuning.paper_pr_gains()
     kP, kR, T = g.kP[0], g.kR[0], g.T[0]
-    roots = hardware.achieved_decay_rate(kP, kR, T, 0.0)
+    roots = decay.achieved_decay_rate(kP, kR, T, 0.0)
     t, e = error_dynamics.response(kP, kR, T, damping=0.0, t_end=2.0, samples=8001)
-    assert roots == pytest.approx(error_dynamics.decay_rate(t, e, t_min=0.2), rel=0.02)
+    assert roots == pytest.approx(decay.peak_decay_rate(t, e, t_min=0.2), rel=0.02)
     assert roots < 0.1 * g.sigma[0]
 
 
 def test_sampled_decay_rate_tends_to_the_continuous_one():
     g = tuning.paper_pr_gains()
     kP, kR, T = g.kP[0], g.kR[0], g.T[0]
-    exact = hardware.achieved_decay_rate(kP, kR, T, 0.0)
-    coarse = hardware.sampled_decay_rate(kP, kR, T, 0.0, 1e-3, "linear")
-    fine = hardware.sampled_decay_rate(kP, kR, T, 0.0, 1e-4, "linear")
+    exact = decay.achieved_decay_rate(kP, kR, T, 0.0)
+    coarse = decay.sampled_decay_rate(kP, kR, T, 0.0, 1e-3, "linear")
+    fine = decay.sampled_decay_rate(kP, kR, T, 0.0, 1e-4, "linear")
     assert abs(fine - exact) < abs(coarse - exact) and fine == pytest.approx(exact, rel=0.03)
     # a computation delay costs decay rate
-    late = hardware.sampled_decay_rate(kP, kR, T, 0.0, 1e-3, "linear", computation_delay=1)
+    late = decay.sampled_decay_rate(kP, kR, T, 0.0, 1e-3, "linear", computation_delay=1)
     assert late < coarse
 
 
@@ -139,8 +139,8 @@ def test_sampled_decay_rate_tends_to_the_continuous_one():
     (lambda: Friction(coulomb=(-1.0, 0.0)), "coulomb must be >= 0"),
     (lambda: Bench(saturation=(0.0, 1.0)), "saturation must be > 0"),
     (lambda: hardware.quantize(1.0, 0.0), "resolution must be > 0"),
-    (lambda: hardware.sampled_decay_rate(1.0, 1.0, 0.01, delay_mode="cubic"), "delay_mode must be"),
-    (lambda: hardware.comparison(settings=[("x", "pid", None)], t_end=0.1), "controller kind"),
+    (lambda: decay.sampled_decay_rate(1.0, 1.0, 0.01, delay_mode="cubic"), "delay_mode must be"),
+    (lambda: experiments.comparison(settings=[("x", "pid", None)], t_end=0.1), "controller kind"),
 ])
 def test_bad_input_names_the_parameter(call, message):
     with pytest.raises(ValueError, match=message):
@@ -165,7 +165,7 @@ def test_loop_damping_adds_c_edot_to_each_joint_and_is_called_with_q():
     env = np.maximum.accumulate(np.abs(run.e[:, 0])[::-1])[::-1]
     k = (env < 1e-2 * env[0]) & (env > 1e-6 * env[0])
     rate = -np.polyfit(run.t[k], np.log(env[k]), 1)[0]
-    expected = hardware.sampled_decay_rate(g.kP[0], g.kR[0], g.T[0], 0.5 * g.damping[0], 1e-3, "linear")
+    expected = decay.sampled_decay_rate(g.kP[0], g.kR[0], g.T[0], 0.5 * g.damping[0], 1e-3, "linear")
     assert rate == pytest.approx(expected, rel=0.05)
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from prr import metrics, tuning
+from prr import experiments, metrics, tuning
 from prr.arm import TwoLinkArm
 from prr.control import PDG, PRG
 from prr.simulate import DivergenceError, simulate, simulate_batch, simulate_dde
@@ -186,8 +186,8 @@ def test_workers_give_the_runs_of_one_process_bit_for_bit():
 
     bench = hardware.Bench.paper()       # seeded noise, encoder, saturation, friction
     controllers = [bench.pd(300.0), bench.pr(), bench.pd(None)]
-    here = bench.simulate(controllers, 3.0)
-    spread = bench.simulate(controllers, 3.0, workers=2)    # runs 1 in a worker process
+    here = experiments.run(bench, controllers, 3.0)
+    spread = experiments.run(bench, controllers, 3.0, workers=2)    # runs 1 in a worker process
     for a, b in zip(here, spread):
         for name in ("q", "dq", "tau", "tau_cmd", "q_measured"):
             assert np.array_equal(getattr(a, name), getattr(b, name)), name

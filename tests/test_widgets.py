@@ -2,14 +2,7 @@
 import numpy as np
 import pytest
 
-from prr import sigma, tuning, widgets
-
-
-def test_progress_is_silent_outside_a_kernel(capsys):
-    bar = widgets.progress(3, "x")
-    bar(1)
-    bar(None)
-    assert capsys.readouterr() == ("", "")
+from prr import regions, tuning, widgets
 
 
 def test_dashboard_updates_in_place():
@@ -22,7 +15,7 @@ def test_dashboard_updates_in_place():
     g = tuning.pr_gains(60, 0.7, 196)
     assert f"sigma* = {g.sigma:.3f}" in d.label.value
     opt = d.update(45, 0.7, 196)
-    want = sigma.optimum(*[getattr(tuning.pr_gains(45, 0.7, 196), k) for k in ("kP", "damping")])
+    want = regions.optimum(*[getattr(tuning.pr_gains(45, 0.7, 196), k) for k in ("kP", "damping")])
     assert np.isclose(opt.sigma, want.sigma) and np.isclose(opt.kR, want.kR)
 
 
@@ -42,10 +35,10 @@ def test_dashboard_rejects_bad_joint():
 def test_dashboard_map_agrees_with_full_order_map(design):
     d = widgets.sigma_dashboard(0)
     opt = d.update(*design)
-    u = np.linspace(0, widgets.U_MAX, d.n_map)
-    v = np.linspace(0, widgets.V_MAX, d.n_map)
+    u = np.linspace(0, regions.U_MAX, d.n_map)
+    v = np.linspace(0, regions.V_MAX, d.n_map)
     g = tuning.pr_gains(*design)
-    ref = sigma.spectral_abscissa_map(g.kP, g.damping, u * opt.kR, v * opt.T, order=12)
+    ref = regions.spectral_abscissa_map(g.kP, g.damping, u * opt.kR, v * opt.T, order=12)
     assert np.abs(d.alpha - ref).max() < 1e-6 * opt.sigma
 
 

@@ -362,7 +362,7 @@ def lagrangian_model(arm=None):
     >>> sp.simplify(model["M"][1, 1])
     I2 + l2**2*m2
     """
-    import sympy as sp
+    import sympy as sp  # deferred: only this function needs sympy, slow to import
 
     q1, q2, dq1, dq2 = sp.symbols("q1 q2 dq1 dq2", real=True)
     m1, m2, L1, l1, l2, I1, I2, g = sp.symbols("m1 m2 L1 l1 l2 I1 I2 g", positive=True)

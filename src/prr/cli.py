@@ -27,7 +27,9 @@ import sys
 
 import numpy as np
 
-from . import params, tuning
+from . import experiments, hardware, metrics, params, plots, progressbar, regions, tuning, validate
+from .control import PDG, PRG
+from .simulate import simulate
 from .tables import format_table
 
 __all__ = ["main"]
@@ -97,7 +99,6 @@ def _cutoff(text):
 
 
 def _duration(value):
-    from . import validate
     d = float(validate.positive("duration", value))
     if abs(round(d / params.SAMPLE_TIME) * params.SAMPLE_TIME - d) > 1e-9 * d:
         raise ValueError(f"duration must be a whole number of milliseconds, got {value!r}")
@@ -105,8 +106,6 @@ def _duration(value):
 
 
 def _simulate(args):
-    from . import hardware, metrics
-
     duration = _duration(args.duration)
     if args.controller == "pr" and args.wc is not None:
         raise ValueError("--wc applies to --controller pd only")
@@ -117,7 +116,7 @@ def _simulate(args):
     bench = hardware.Bench.paper(encoder=encoder, noise=hardware.BENCH_NOISE_COUNTS * encoder.resolution,
                                  saturation=None if args.no_saturation else params.ACTUATORS.tau_max)
     controller = bench.pd(wc) if args.controller == "pd" else bench.pr()
-    run = bench.simulate(controller, duration)
+    run = experiments.run(bench, controller, duration)
     summary = metrics.summary(run, limits=params.ACTUATORS.tau_max)
     if args.json:
         return json.dumps({"controller": controller.name, "omega_c": wc if args.controller == "pd" else None,
@@ -139,18 +138,7 @@ def _simulate(args):
         ["measure", "unit", "joint 1", "joint 2"], rows)
 
 
-def _progress(i, n, name):
-    width = 30
-    done = int(width * i / n)
-    end = "\n" if i == n else ""
-    print(f"\r[{'#' * done}{'.' * (width - done)}] {i}/{n} {name:<10}", end=end, file=sys.stderr, flush=True)
-
-
 def _figures(args):
-    from . import hardware, plots, sigma, widgets
-    from .control import PDG, PRG
-    from .simulate import simulate
-
     duration = _duration(args.duration)
     try:
         os.makedirs(args.out, exist_ok=True)
@@ -167,19 +155,16 @@ def _figures(args):
 
     def bench():
         if "bench" not in cache:
-            cache["bench"] = hardware.comparison(t_end=duration)
+            cache["bench"] = experiments.comparison(t_end=duration)
         return cache["bench"]
 
-    def regions(j):
-        kP, d = float(g.kP[j]), float(g.damping[j])
-        o = sigma.optimum(kP, d)
-        kR_max, T_max = widgets.window(o)
-        return plots.sigma_regions(kP, d, [f * o.sigma for f in widgets.SIGMA_FRACTIONS], kR_max, T_max,
-                                   title=f"q{j + 1}: boundaries for sigma = 0.3 ... 0.99 sigma*")
+    def region_figure(j):
+        pic = regions.picture(float(g.kP[j]), float(g.damping[j]))
+        return plots.sigma_regions(pic, title=f"q{j + 1}: boundaries for sigma = 0.3 ... 0.99 sigma*")
 
     limits = params.ACTUATORS.tau_max
     makers = {
-        3: lambda: regions(0), 4: lambda: regions(1),
+        3: lambda: region_figure(0), 4: lambda: region_figure(1),
         5: lambda: plots.joint_tracking(ideal()[0], 1), 6: lambda: plots.joint_tracking(ideal()[1], 1),
         7: lambda: plots.bench_errors(bench(), 1, zoom),
         8: lambda: plots.joint_tracking(ideal()[0], 2), 9: lambda: plots.joint_tracking(ideal()[1], 2),
@@ -192,12 +177,12 @@ def _figures(args):
         17: lambda: plots.isi_curves(bench(), 1), 18: lambda: plots.isi_curves(bench(), 2),
     }
     written = []
-    for i, (number, make) in enumerate(makers.items()):
-        name = f"fig{number:02d}.png"
-        _progress(i, len(makers), name)
-        make().savefig(os.path.join(args.out, name))
-        written.append(name)
-    _progress(len(makers), len(makers), "done")
+    with progressbar.bar(len(makers), "figures") as bar:
+        for number, make in makers.items():
+            name = f"fig{number:02d}.png"
+            make().savefig(os.path.join(args.out, name))
+            written.append(name)
+            bar.update(1)
     return f"wrote {len(written)} figures to {args.out}: {', '.join(written)}"
 
 

@@ -44,6 +44,7 @@ import numpy as np
 
 from . import params, tuning, validate
 from .arm import TwoLinkArm
+from .trajectory import PaperTrajectory
 
 __all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients"]
 
@@ -53,7 +54,6 @@ _NUMPY = SimpleNamespace(sin=np.sin, cos=np.cos)
 
 @functools.lru_cache(maxsize=8)
 def _default_reference(sample_time, t_end):
-    from .trajectory import PaperTrajectory
     return PaperTrajectory().sampled(sample_time, t_end)
 
 

@@ -5,15 +5,15 @@
 With c = 0 this is a row of the closed loop (17) with W_cd = 0; with c = 2 delta nu it
 is the design quasi-polynomial (20) in the time domain, the loop for which the rule
 (22)-(25) puts a triple root at -sigma*. `response` integrates it from rest at an
-initial error (e = e0 for t <= 0) with `prr.dde`, independently of any root finder;
-`decay_rate` reads the exponential decay rate off the peaks of the response.
+initial error (e = e0 for t <= 0) with `prr.dde`, independently of any root finder
+(`prr.decay.peak_decay_rate` reads the decay rate off its peaks).
 """
 import numpy as np
 
 from . import validate
 from .dde import solve_dde
 
-__all__ = ["response", "decay_rate"]
+__all__ = ["response"]
 
 
 def response(kP, kR, T, damping=0.0, e0=1.0, t_end=0.3, samples=601):
@@ -68,41 +68,3 @@ def response(kP, kR, T, damping=0.0, e0=1.0, t_end=0.3, samples=601):
     sol = solve_dde(f, lambda t: np.array([e0, 0.0]), T, t_end, max_step=T / 4)
     t = np.linspace(0.0, t_end, samples)
     return t, sol(t)[:, 0]
-
-
-def decay_rate(t, e, t_min=0.0):
-    """Exponential decay rate of a decaying oscillation, from the peaks of |e|.
-
-    Fits log|e| at its local maxima after `t_min` by a straight line; minus its slope is
-    the decay rate, the real part of the dominant root pair if that pair dominates.
-
-    Parameters
-    ----------
-    t, e : array_like
-        Times (increasing) and response.
-    t_min : float
-        Peaks before t_min are left out (the transient of the faster roots).
-
-    Returns
-    -------
-    float
-        The decay rate in 1/s.
-
-    Raises
-    ------
-    ValueError
-        If fewer than three peaks lie after t_min.
-
-    Examples
-    --------
-    >>> t = np.linspace(0, 5, 5001)
-    >>> round(decay_rate(t, np.exp(-0.7 * t) * np.cos(20 * t)), 3)
-    0.7
-    """
-    t, e = np.asarray(t, dtype=float), np.abs(np.asarray(e, dtype=float))
-    inner = (e[1:-1] > e[:-2]) & (e[1:-1] >= e[2:]) & (t[1:-1] >= t_min)
-    peaks = np.flatnonzero(inner) + 1
-    if peaks.size < 3:
-        raise ValueError(f"e must have at least 3 peaks after t_min = {t_min}, got {peaks.size}")
-    slope = np.polyfit(t[peaks], np.log(e[peaks]), 1)[0]
-    return float(-slope)

@@ -1,5 +1,4 @@
-"""The test bench of Section V as switchable effects, and the decay rate the real loop
-achieves.
+"""The test bench of Section V as switchable effects of the simulated loop.
 
 Effects, each off by default (`Bench()` is the ideal bench of `prr.simulate`):
 
@@ -12,16 +11,10 @@ Effects, each off by default (`Bench()` is the ideal bench of `prr.simulate`):
 * an optional computation delay of one sample: the torque computed at t_k is applied
   on [t_(k+1), t_(k+2));
 * torque saturation at the motor limits 4.412 and 0.294 N m of Section V;
-* the delays T1, T2 of (39) rounded to whole samples (`delay_rounding` reports it);
+* the delays T1, T2 of (39) rounded to whole samples (`prr.decay.delay_rounding` reports
+  the rounding);
 * viscous and Coulomb friction in the plant (`Friction`; the paper gives no values, see
   `BENCH_FRICTION`).
-
-For the design question of the paper, the decay rate of the loop (17) when the plant
-supplies an effective damping c (1/s) instead of the 2 delta nu of the design (19)-(20):
-`achieved_decay_rate` (rightmost root of s^2 + c s + kP - kR e^{-sT}) and
-`sampled_decay_rate` (the same loop sampled at Ts with zero-order hold, whole-sample or
-interpolated delay and an optional computation delay: eigenvalues of the exact
-discretization).
 
 References
 ----------
@@ -33,21 +26,18 @@ Examples
 >>> bench = Bench.paper()
 >>> bench.encoder.counts_per_rev, bench.saturation
 (1200, (4.412, 0.294))
->>> [r.samples for r in delay_rounding()]
-[26, 29]
 """
 from dataclasses import dataclass, replace
 import math
 
 import numpy as np
-from scipy.linalg import expm
 
-from . import params, tuning, validate
-from .quasipoly import QuasiPolynomial
+from . import params, validate
+from .arm import TwoLinkArm
+from .control import PDG, PRG
 
-__all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "DelayRounding",
-           "delay_rounding", "quantize", "achieved_decay_rate", "sampled_decay_rate",
-           "BENCH_FRICTION", "BENCH_NOISE_COUNTS", "SETTINGS", "comparison"]
+__all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "quantize",
+           "BENCH_FRICTION", "BENCH_NOISE_COUNTS"]
 
 BENCH_FRICTION = {"viscous": (0.02, 0.002), "coulomb": (0.044, 0.0029)}
 """Friction of the bench when switched on, per joint: viscous in N m s/rad, Coulomb in N m.
@@ -58,10 +48,6 @@ about 1 % of the design damping 2 delta nu = 70 and 63 1/s."""
 
 BENCH_NOISE_COUNTS = 0.25
 """Standard deviation of the bench's measurement noise in encoder counts (assumed)."""
-
-SETTINGS = (("PD+G, wc = 300", "pd", 300.0), ("PD+G, wc = 100", "pd", 100.0),
-            ("PD+G, no filter", "pd", None), ("PR+G", "pr", None))
-"""The four controller settings of Section V's comparison: (label, controller, omega_c)."""
 
 _NOISE_BLOCK = 4096
 
@@ -273,7 +259,6 @@ class LoopDamping:
     needs_q = True
 
     def __init__(self, damping, arm=None):
-        from .arm import TwoLinkArm
         self.damping = _pair("damping", damping, validate.nonnegative)
         self.arm = TwoLinkArm() if arm is None else arm
         self._k = self.arm.constants
@@ -284,56 +269,6 @@ class LoopDamping:
         v1, v2 = self.damping[0] * dq1, self.damping[1] * dq2
         m12 = c + b * c2
         return (a + 2 * b * c2) * v1 + m12 * v2, m12 * v1 + c * v2
-
-
-@dataclass(frozen=True)
-class DelayRounding:
-    """A delay T rounded to whole samples of Ts.
-
-    Attributes
-    ----------
-    T : float
-        The designed delay in s.
-    samples : int
-        round(T / Ts).
-    T_rounded : float
-        samples x Ts in s.
-    error : float
-        T_rounded - T in s.
-    """
-
-    T: float
-    samples: int
-    T_rounded: float
-    error: float
-
-
-def delay_rounding(T=None, sample_time=params.SAMPLE_TIME):
-    """The delays of (39) rounded to whole samples, one `DelayRounding` per delay.
-
-    Parameters
-    ----------
-    T : float or sequence of float, optional
-        Delays in s (> 0); default the paper's T1, T2.
-    sample_time : float
-        Ts in s, > 0.
-
-    Returns
-    -------
-    list of DelayRounding
-
-    Examples
-    --------
-    >>> [round(1e3 * r.error, 3) for r in delay_rounding()]
-    [-0.073, 0.472]
-    """
-    T = np.atleast_1d(validate.positive("T", tuning.paper_pr_gains().T if T is None else T))
-    Ts = float(validate.positive("sample_time", sample_time))
-    out = []
-    for Ti in T:
-        n = int(math.floor(Ti / Ts + 0.5))
-        out.append(DelayRounding(float(Ti), n, n * Ts, n * Ts - float(Ti)))
-    return out
 
 
 @dataclass(frozen=True)
@@ -365,9 +300,6 @@ class Bench:
     --------
     >>> Bench().seams()
     {'measure': None, 'actuate': None, 'friction': None}
-    >>> run = Bench.paper().simulate(Bench.paper().pr(), t_end=1.0)
-    >>> bool(np.all(np.abs(run.tau) <= np.array([4.412, 0.294])))
-    True
     """
 
     encoder: object = None
@@ -412,175 +344,8 @@ class Bench:
 
     def pr(self, gains=None, **kwargs):
         """A `prr.control.PRG` reading its delays as this bench does."""
-        from .control import PRG
         return PRG(gains, delay_mode="round" if self.round_delays else "linear", **kwargs)
 
     def pd(self, omega_c=params.PAPER_CUTOFF, gains=None, **kwargs):
         """A `prr.control.PDG` with the cut-off `omega_c` (None: no filter)."""
-        from .control import PDG
         return PDG(gains, omega_c=omega_c, **kwargs)
-
-    def simulate(self, controller, t_end=25.0, **kwargs):
-        """`prr.simulate.simulate` on this bench (one controller) or
-        `prr.simulate.simulate_batch` (a list); `settings["bench"]` records the bench."""
-        from .simulate import simulate, simulate_batch
-        seams = self.seams()
-        if isinstance(controller, (list, tuple)):
-            runs = simulate_batch(list(controller), t_end, **seams, **kwargs)
-        else:
-            runs = [simulate(controller, t_end, **seams, **kwargs)]
-        for run in runs:
-            run.settings["bench"] = self
-        return runs if isinstance(controller, (list, tuple)) else runs[0]
-
-
-def achieved_decay_rate(kP, kR, T, damping=0.0):
-    """Decay rate of s^2 + c s + kP - kR e^{-sT}: minus its rightmost root's real part.
-
-    With c = 2 delta nu this is the design (20) and gives sigma* of (22) for the gains
-    of (23)-(25); with c = 0 it is the loop (17) as the controller closes it on a
-    frictionless arm.
-
-    Parameters
-    ----------
-    kP, kR : float
-        Gains in 1/s^2.
-    T : float
-        Delay in s, >= 0.
-    damping : float
-        The plant's effective viscous damping c in 1/s.
-
-    Returns
-    -------
-    float
-        In 1/s; negative if the loop is unstable.
-
-    Raises
-    ------
-    ValueError
-        If a parameter is not finite or T < 0.
-
-    Examples
-    --------
-    >>> g = tuning.pr_gains(50, 0.7, 196)
-    >>> round(achieved_decay_rate(g.kP, g.kR, g.T, g.damping), 3)
-    73.354
-    """
-    damping = float(validate.real("damping", damping))
-    return -QuasiPolynomial.pr(kP, kR, T, damping).spectral_abscissa()
-
-
-def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,
-                       delay_mode="round", computation_delay=0):
-    """Decay rate of the loop e'' + c e' = w held over each sample (zero-order hold),
-    w_k = -kP e_k + kR e(t_k - T) read from the stored samples.
-
-    The exact discretization of the plant over one sample and the delay line form a
-    linear recursion z_(k+1) = A z_k; the decay rate is -ln(max |eig A|) / Ts.
-
-    Parameters
-    ----------
-    kP, kR : float
-        Gains in 1/s^2.
-    T : float
-        Delay in s, >= 0.
-    damping : float
-        Effective viscous damping c in 1/s, >= 0.
-    sample_time : float
-        Ts in s, > 0.
-    delay_mode : {"round", "linear"}
-        Whole samples (nearest) or linear interpolation between the two around t_k - T.
-    computation_delay : int
-        0 or 1 sample between computing w_k and applying it.
-
-    Returns
-    -------
-    float
-        In 1/s (negative if unstable).
-
-    Raises
-    ------
-    ValueError
-        For a parameter out of range.
-
-    Examples
-    --------
-    >>> g = tuning.pr_gains(50, 0.7, 196)
-    >>> [round(sampled_decay_rate(g.kP, g.kR, g.T, g.damping, 1e-3, mode), 2)
-    ...  for mode in ("linear", "round")]
-    [69.95, 69.2]
-    """
-    kP, kR = float(validate.real("kP", kP)), float(validate.real("kR", kR))
-    T = float(validate.nonnegative("T", T))
-    c = float(validate.nonnegative("damping", damping))
-    Ts = float(validate.positive("sample_time", sample_time))
-    if delay_mode not in ("round", "linear"):
-        raise ValueError(f"delay_mode must be 'round' or 'linear', got {delay_mode!r}")
-    if computation_delay not in (0, 1):
-        raise ValueError(f"computation_delay must be 0 or 1, got {computation_delay!r}")
-    ratio = T / Ts
-    if delay_mode == "round":
-        n, a = int(math.floor(ratio + 0.5)), 0.0
-    else:
-        n = int(math.floor(ratio + 1e-9))
-        a = max(ratio - n, 0.0)
-    F = expm(np.array([[0.0, 1.0, 0.0], [0.0, -c, 1.0], [0.0, 0.0, 0.0]]) * Ts)
-    Ad, Bd = F[:2, :2], F[:2, 2]
-    m = n + 1                        # stored past errors e_(k-1) ... e_(k-m)
-    size = 2 + m + computation_delay
-    # w_k as a row over z_k = (e_k, de_k, e_(k-1), ..., e_(k-m)[, w_(k-1)])
-    w = np.zeros(size)
-    w[0] -= kP
-    for lag, weight in ((n, 1.0 - a), (n + 1, a)):
-        if weight:
-            w[0 if lag == 0 else 1 + lag] += kR * weight
-    A = np.zeros((size, size))
-    u = w if not computation_delay else np.eye(size)[-1]
-    A[:2, :] = np.outer(Bd, u)
-    A[:2, :2] += Ad
-    A[2, 0] = 1.0                    # e_k becomes e_(k-1)
-    for j in range(3, 2 + m):
-        A[j, j - 1] = 1.0
-    if computation_delay:
-        A[-1, :] = w
-    rho = np.abs(np.linalg.eigvals(A)).max()
-    return -math.log(rho) / Ts
-
-
-def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
-    """Run the controller settings of Section V's comparison on a bench.
-
-    Parameters
-    ----------
-    bench : Bench, optional
-        Default `Bench.paper()` (every effect on).
-    t_end : float
-        Length of each run in s (25 s is the paper's scenario).
-    settings : sequence of (label, kind, omega_c)
-        kind "pd" or "pr"; default `SETTINGS` (PD+G with omega_c = 300, 100, no filter;
-        PR+G).
-    **kwargs
-        Passed to the controllers (e.g. ``model=arm.scaled(1.2)``).
-
-    Returns
-    -------
-    dict of str to prr.simulate.SimulationResult
-        One run per label, in order.
-
-    Examples
-    --------
-    >>> runs = comparison(t_end=0.5)
-    >>> list(runs)
-    ['PD+G, wc = 300', 'PD+G, wc = 100', 'PD+G, no filter', 'PR+G']
-    """
-    bench = Bench.paper() if bench is None else bench
-    controllers = []
-    for label, kind, omega_c in settings:
-        if kind == "pd":
-            controllers.append(bench.pd(omega_c, **kwargs))
-        elif kind == "pr":
-            controllers.append(bench.pr(**kwargs))
-        else:
-            raise ValueError(f"controller kind must be 'pd' or 'pr', got {kind!r}")
-    runs = bench.simulate(controllers, t_end)
-    return dict(zip([s[0] for s in settings], runs))

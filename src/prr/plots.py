@@ -6,9 +6,13 @@ Chapters decide how to show a figure; styling lives here, in `STYLE`, applied by
 import functools
 import io
 
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 import numpy as np
+from PIL import Image
+
+from . import metrics
 
 __all__ = ["STYLE", "COLORS", "styled", "figure", "decay_envelope", "loop_responses",
            "workspace", "reference_trajectory", "joint_tracking", "tracking_errors",
@@ -251,36 +255,35 @@ def _sigma_colors(sigmas, sigma_star):
     return [cmap(0.9 * s / sigma_star) for s in sigmas]
 
 
-def _draw_boundaries(ax, kP, damping, sigmas, kR_max, T_max, opt, active=True, n=400):
-    from . import sigma as _sigma
-
-    for s, color in zip(sigmas, _sigma_colors(sigmas, opt.sigma)):
-        b = _sigma.boundaries(kP, damping, s, kR_max, T_max, n=n)
+def _draw_boundaries(ax, pic):
+    opt = pic.optimum
+    active = pic.active is not None
+    for k, (b, color) in enumerate(zip(pic.boundaries, _sigma_colors(pic.sigmas, opt.sigma))):
         faint = dict(lw=0.6, alpha=0.35) if active else dict(lw=1.1)
         ax.plot(b.real[0], b.real[1] * 1e3, color=color, **faint)
         for kR, T, _ in b.complex:
             ax.plot(kR, T * 1e3, color=color, ls="--", **faint)
         if active:
-            a = _sigma.active_boundaries(kP, damping, b)
+            a = pic.active[k]
             ax.plot(a.real[0], a.real[1] * 1e3, color=color, lw=2.0)
             for kR, T, _ in a.complex:
                 ax.plot(kR, T * 1e3, color=color, lw=2.0, ls="--")
-        ax.plot([], [], color=color, lw=2.0, label=rf"$\sigma$ = {s:.0f}")
+        ax.plot([], [], color=color, lw=2.0, label=rf"$\sigma$ = {b.sigma:.0f}")
     ax.plot([opt.kR], [opt.T * 1e3], "o", color="red", ms=6, zorder=5,
             label=rf"$\sigma^*$ = {opt.sigma:.3f}")
     ax.annotate(f"({opt.kR:.3f}, {opt.T:.4f} s)", (opt.kR, opt.T * 1e3), xytext=(8, -14),
                 textcoords="offset points", color="red", fontsize=8)
-    ax.set(xlim=(0, kR_max), ylim=(0, T_max * 1e3), xlabel=r"$k_R$ [1/s$^2$]", ylabel="T [ms]")
+    ax.set(xlim=(0, pic.kR_max), ylim=(0, pic.T_max * 1e3), xlabel=r"$k_R$ [1/s$^2$]", ylabel="T [ms]")
     ax.legend(fontsize=7, loc="upper right", ncol=2)
 
 
 def _draw_map(ax, kR, T, alpha, sigmas, opt):
-    decay = np.clip(-alpha, 0, None)
-    im = ax.imshow(decay, origin="lower", aspect="auto", cmap="magma",
+    rate = np.clip(-alpha, 0, None)
+    im = ax.imshow(rate, origin="lower", aspect="auto", cmap="magma",
                    extent=(kR[0], kR[-1], T[0] * 1e3, T[-1] * 1e3), vmin=0, vmax=opt.sigma)
-    levels = sorted(s for s in sigmas if s < np.nanmax(decay))
+    levels = sorted(s for s in sigmas if s < np.nanmax(rate))
     if levels:
-        ax.contour(kR, T * 1e3, decay, levels=levels, colors="white", linewidths=0.7)
+        ax.contour(kR, T * 1e3, rate, levels=levels, colors="white", linewidths=0.7)
     ax.plot([opt.kR], [opt.T * 1e3], "o", color="red", ms=6)
     ax.set(xlabel=r"$k_R$ [1/s$^2$]", ylabel="T [ms]")
     ax.grid(False)
@@ -288,24 +291,30 @@ def _draw_map(ax, kR, T, alpha, sigmas, opt):
 
 
 @styled
-def sigma_regions(kP, damping, sigmas, kR_max, T_max, kR=None, T=None, alpha=None,
-                  title=None, fig=None, active=True, n=400):
+def sigma_regions(pic, title=None, fig=None):
     """Figures 3-4: sigma-stability boundaries in the (kR, T) plane beside a decay-rate map.
 
-    Left: for each sigma in `sigmas`, the real-root boundary (solid) and the
-    complex-crossing curves (dashed) of `prr.sigma.boundaries`, and the maximal decay
-    point of `prr.sigma.optimum` in red; with `active`, the parts that bound the
-    sigma-stable region (`prr.sigma.active_boundaries`) are bold, the rest of each
-    D-subdivision curve faint. Right (when `alpha` is given): the decay rate
-    -alpha, alpha the spectral abscissa on the grid `kR` x `T`
-    (`prr.sigma.spectral_abscissa_map`), with its contours at the same sigmas. Passing
-    `fig` (a figure this function made) redraws it in place.
-    """
-    from . import sigma as _sigma
+    Draws a `prr.regions.Picture`. Left: for each sigma, the real-root boundary (solid)
+    and the complex-crossing curves (dashed), and the maximal decay point in red; where
+    the picture marks them, the parts that bound the sigma-stable region are bold, the
+    rest of each D-subdivision curve faint. Right (when the picture has a map): the
+    decay rate -alpha on its grid, with contours at the same sigmas.
 
-    opt = _sigma.optimum(kP, damping)
+    Parameters
+    ----------
+    pic : prr.regions.Picture
+        The computed boundaries and map (`prr.regions.picture`).
+    title : str, optional
+        Title of the left panel.
+    fig : Figure, optional
+        A figure this function made, redrawn in place.
+
+    Returns
+    -------
+    Figure
+    """
     if fig is None:
-        ncols = 1 if alpha is None else 2
+        ncols = 1 if pic.alpha is None else 2
         fig, axes = figure(1, ncols, width=5.4 * ncols, height=4.0)
         axes = np.atleast_1d(axes)
         fig._prr_sigma = {"cbar": None}
@@ -313,10 +322,10 @@ def sigma_regions(kP, damping, sigmas, kR_max, T_max, kR=None, T=None, alpha=Non
         axes = [a for a in fig.axes if a.get_label() != "<colorbar>"]
         for ax in axes:
             ax.cla()
-    _draw_boundaries(axes[0], kP, damping, sigmas, kR_max, T_max, opt, active, n)
+    _draw_boundaries(axes[0], pic)
     axes[0].set_title(title or "sigma-stability boundaries", fontsize=10)
-    if alpha is not None:
-        im = _draw_map(axes[1], np.asarray(kR), np.asarray(T), np.asarray(alpha), sigmas, opt)
+    if pic.alpha is not None:
+        im = _draw_map(axes[1], pic.kR, pic.T, pic.alpha, pic.sigmas, pic.optimum)
         axes[1].set_title(r"decay rate $-\max\,\mathrm{Re}\,s$ [1/s]", fontsize=10)
         state = fig._prr_sigma
         if state["cbar"] is None:
@@ -332,7 +341,7 @@ def root_paths(panels, sigma_star):
 
     `panels` is a list of ``(title, ratio, roots)``: `ratio` (m,) the parameter over
     its optimal value, `roots` (m, n) the n rightmost roots at each value
-    (`prr.sigma.root_paths`). The triple root at -sigma* is the red star.
+    (`prr.regions.root_paths`). The triple root at -sigma* is the red star.
     """
     fig, axes = figure(1, len(panels), width=4.6 * len(panels), height=3.8)
     axes = np.atleast_1d(axes)
@@ -396,8 +405,6 @@ class SigmaDashboardFigure:
     """
 
     def __init__(self, fractions, u_max, v_max, dpi=72):
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-
         with plt.rc_context(STYLE):
             fig = BookFigure(figsize=(10.0, 4.0), dpi=dpi)
             FigureCanvasAgg(fig)
@@ -459,8 +466,6 @@ class TrackingDashboardFigure:
     """
 
     def __init__(self, tau_max, dpi=72, stride=25):
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-
         self.stride = int(stride)
         with plt.rc_context(STYLE):
             fig = BookFigure(figsize=(10.0, 5.6), dpi=dpi, layout="constrained")
@@ -500,8 +505,6 @@ class TrackingDashboardFigure:
 
 def _encode_png(canvas):
     """What an Agg canvas holds, as PNG bytes encoded fast (compression level 1)."""
-    from PIL import Image
-
     w, h = canvas.get_width_height()
     buffer = io.BytesIO()
     Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).save(
@@ -568,8 +571,6 @@ def bench_torques(runs, joint, limit, window=None):
 def torque_spectra(runs, joint, f_high=10.0, segment=1024):
     """Power spectral density of tau_i per run (Figures 15 and 16), by Welch's method
     (`prr.metrics.spectrum`); the largest peak above `f_high` is marked."""
-    from . import metrics
-
     j = joint - 1
     fig, ax = figure(width=7.0, height=4.0)
     for label, run in _runs(runs):
@@ -587,8 +588,6 @@ def torque_spectra(runs, joint, f_high=10.0, segment=1024):
 @styled
 def isi_curves(runs, joint):
     """ISI_qi(t) of eq (40) per run on a log scale (Figures 17 and 18)."""
-    from . import metrics
-
     j = joint - 1
     fig, ax = figure(width=7.0, height=3.6)
     top = 0.0

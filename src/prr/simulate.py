@@ -36,6 +36,7 @@ from . import params, tuning, validate
 from .arm import TwoLinkArm, accelerations
 from .control import Controller
 from .dde import solve_dde
+from .trajectory import PaperTrajectory
 
 __all__ = ["SimulationResult", "DivergenceError", "simulate", "simulate_batch", "simulate_dde"]
 
@@ -439,7 +440,7 @@ def _pool(processes):
     (forking a kernel's threads is not) and costs no import per run."""
     if processes not in _POOL:
         context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(["prr.simulate", "prr.hardware"])
+        context.set_forkserver_preload(["prr.simulate"])
         _POOL[processes] = ProcessPoolExecutor(processes, mp_context=context)
     return _POOL[processes]
 
@@ -481,8 +482,6 @@ def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None,
     >>> bool(np.abs(run.e).max() < 1e-12)      # at rest on the reference until 1.5 s
     True
     """
-    from .trajectory import PaperTrajectory
-
     gains = tuning.paper_pr_gains() if gains is None else gains
     plant = TwoLinkArm() if plant is None else plant
     model = plant if model is None else model

@@ -1,4 +1,4 @@
-"""Jupyter dashboards and progress bars (ipywidgets is imported inside the functions).
+"""Jupyter dashboards: sliders over the sigma-stable regions and over the tracking runs.
 
 `sigma_dashboard` puts sliders for the design parameters nu, delta and kappa of the
 PR+G rule (39) beside the sigma-stability picture of Figures 3-4: moving a slider
@@ -18,87 +18,29 @@ zeta = delta for PD+G, as in Section V), the plant's viscous damping, the cut-of
 omega_c of the dirty derivative and the encoder resolution as sliders, and redraws the
 errors and torques of both in place; the two runs go side by side in two processes.
 
-`progress` is the progress bar that long computations (`prr.sigma`) show in a kernel;
-outside one it does nothing.
-
 Examples
 --------
->>> bar = progress(10, "work")     # outside a Jupyter kernel: a no-op
->>> bar(5); bar(None)
+>>> sorted(EXPLORER_GRID)
+['delta', 'kappa', 'nu']
 """
-import time
+import io
 
+from IPython.display import display
+import ipywidgets as w
 import numpy as np
+from PIL import Image
 
-from . import params, plots, sigma, tuning, validate
+from . import experiments, hardware, params, plots, progressbar, regions, tuning, validate
+from .arm import TwoLinkArm
+from .regions import SIGMA_FRACTIONS, U_MAX, V_MAX
+from .simulate import DivergenceError
 
-__all__ = ["progress", "in_kernel", "SigmaDashboard", "sigma_dashboard", "window",
-           "EXPLORER_GRID", "SigmaExplorer", "sigma_explorer", "TrackingDashboard",
-           "tracking_dashboard"]
-
-SIGMA_FRACTIONS = (0.3, 0.5, 0.7, 0.85, 0.95, 0.99)
-"""The sigmas drawn, as fractions of sigma*."""
+__all__ = ["SigmaDashboard", "sigma_dashboard", "EXPLORER_GRID", "SigmaExplorer", "sigma_explorer",
+           "TrackingDashboard", "tracking_dashboard"]
 
 EXPLORER_GRID = {"nu": (30.0, 40.0, 50.0, 60.0, 70.0), "delta": (0.3, 0.5, 0.7, 0.9),
                  "kappa": (0.0, 100.0, 196.0, 400.0, 800.0)}
 """Slider positions of `sigma_explorer`; the paper's design of the joint is added to them."""
-
-U_MAX, V_MAX = 2.75, 2.3
-"""The window of the pictures in units of the optimum: kR / kR* <= U_MAX, T / T* <= V_MAX."""
-
-
-def in_kernel():
-    """True when running inside a Jupyter (IPython) kernel."""
-    try:
-        from IPython import get_ipython
-    except ImportError:
-        return False
-    ip = get_ipython()
-    return ip is not None and hasattr(ip, "kernel")
-
-
-def progress(total, description):
-    """A progress callback ``bar(done)``; ``bar(None)`` finishes it.
-
-    In a Jupyter kernel an ipywidgets IntProgress is shown and, when finished,
-    replaced by a one-line summary (so a built page keeps no stale bar). Elsewhere
-    the callback does nothing. Nothing is written to stderr.
-
-    Parameters
-    ----------
-    total : int
-        Number of steps.
-    description : str
-        Label shown beside the bar.
-
-    Returns
-    -------
-    callable
-    """
-    if not in_kernel():
-        return lambda done: None
-    import ipywidgets
-    from IPython.display import HTML, display
-
-    bar = ipywidgets.IntProgress(value=0, min=0, max=max(int(total), 1), description=description,
-                                 style={"description_width": "initial"})
-    handle = display(bar, display_id=True)
-    start = time.perf_counter()
-
-    def update(done):
-        if done is None:
-            elapsed = time.perf_counter() - start
-            handle.update(HTML(f"<small>{description}: {total} steps in {elapsed:.1f} s</small>"))
-            bar.close()
-        else:
-            bar.value = int(done)
-
-    return update
-
-
-def window(opt):
-    """The (kR_max, T_max) window that frames the optimum `opt` (a `prr.sigma.Optimum`)."""
-    return U_MAX * opt.kR, V_MAX * opt.T
 
 
 class SigmaDashboard:
@@ -125,8 +67,6 @@ class SigmaDashboard:
     """
 
     def __init__(self, joint=0, n_map=36, dpi=72):
-        import ipywidgets as w
-
         if joint not in (0, 1):
             raise ValueError(f"joint must be 0 or 1, got {joint!r}")
         d = params.PAPER_PR
@@ -153,7 +93,7 @@ class SigmaDashboard:
 
         Returns
         -------
-        prr.sigma.Optimum or None
+        prr.regions.Optimum or None
             None when the parameters admit no real triple root (the figure is kept).
         """
         nu = self.sliders["nu"].value if nu is None else nu
@@ -164,14 +104,14 @@ class SigmaDashboard:
         except ValueError as err:
             self.label.value = f"<span style='color:#b00'>{err}</span>"
             return None
-        opt = sigma.optimum(g.kP, g.damping)
+        opt = regions.optimum(g.kP, g.damping)
         u = np.linspace(0, U_MAX, self.n_map)
         v = np.linspace(0, V_MAX, self.n_map)
-        alpha = sigma.spectral_abscissa_map(g.kP, g.damping, u * opt.kR, v * opt.T, order=6)
+        alpha = regions.spectral_abscissa_map(g.kP, g.damping, u * opt.kR, v * opt.T, order=6)
         self.alpha = alpha
         curves = []
         for f in SIGMA_FRACTIONS:
-            b = sigma.boundaries(g.kP, g.damping, f * opt.sigma, U_MAX * opt.kR, V_MAX * opt.T, n=150)
+            b = regions.boundaries(g.kP, g.damping, f * opt.sigma, U_MAX * opt.kR, V_MAX * opt.T, n=150)
             cross = [np.append(c[0] / opt.kR, np.nan) for c in b.complex]
             crossT = [np.append(c[1] / opt.T, np.nan) for c in b.complex]
             curves.append((b.real[0] / opt.kR, b.real[1] / opt.T,
@@ -186,8 +126,6 @@ class SigmaDashboard:
         return opt
 
     def _ipython_display_(self):
-        from IPython.display import display
-
         display(self.widget)
 
 
@@ -232,8 +170,6 @@ class SigmaExplorer:
     """
 
     def __init__(self, joint=0, grid=None, dpi=72):
-        import ipywidgets as w
-
         if joint not in (0, 1):
             raise ValueError(f"joint must be 0 or 1, got {joint!r}")
         design = params.PAPER_PR
@@ -242,21 +178,19 @@ class SigmaExplorer:
         self.values = {k: tuple(sorted(set(map(float, grid[k])) | {float(start[k])})) for k in start}
         dashboard = SigmaDashboard(joint, dpi=dpi)
         n_nu, n_delta, n_kappa = (len(self.values[k]) for k in ("nu", "delta", "kappa"))
-        bar = progress(n_nu * n_delta * n_kappa, "precomputing pictures")
-        self.panes, done = {}, 0
-        for nu in self.values["nu"]:
-            for delta in self.values["delta"]:
-                for kappa in self.values["kappa"]:
-                    if dashboard.update(nu, delta, kappa) is None:
-                        raise ValueError(f"grid point nu = {nu:g}, delta = {delta:g}, kappa = {kappa:g} "
-                                         f"admits no real triple root: {dashboard.label.value}")
-                    self.panes[nu, delta, kappa] = w.VBox([
-                        w.HTML(dashboard.label.value),
-                        w.Image(value=_compact_png(dashboard.image.value), format="png"),
-                    ])
-                    done += 1
-                    bar(done)
-        bar(None)
+        self.panes = {}
+        with progressbar.bar(n_nu * n_delta * n_kappa, "precomputing pictures") as bar:
+            for nu in self.values["nu"]:
+                for delta in self.values["delta"]:
+                    for kappa in self.values["kappa"]:
+                        if dashboard.update(nu, delta, kappa) is None:
+                            raise ValueError(f"grid point nu = {nu:g}, delta = {delta:g}, kappa = {kappa:g} "
+                                             f"admits no real triple root: {dashboard.label.value}")
+                        self.panes[nu, delta, kappa] = w.VBox([
+                            w.HTML(dashboard.label.value),
+                            w.Image(value=_compact_png(dashboard.image.value), format="png"),
+                        ])
+                        bar.update(1)
 
         style = {"description_width": "initial"}
         labels = {"nu": "nu [rad/s]", "delta": "delta", "kappa": "kappa [1/s^2]"}
@@ -282,8 +216,6 @@ class SigmaExplorer:
         self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
 
     def _ipython_display_(self):
-        from IPython.display import display
-
         display(self.widget)
 
 
@@ -294,10 +226,6 @@ def sigma_explorer(joint=0, **kwargs):
 
 def _compact_png(png):
     """The PNG re-encoded with a 64-colour palette: a tenth of the bytes, for a page of many."""
-    import io
-
-    from PIL import Image
-
     out = io.BytesIO()
     Image.open(io.BytesIO(png)).convert("RGB").quantize(64).save(out, format="PNG", optimize=True)
     return out.getvalue()
@@ -330,13 +258,7 @@ class TrackingDashboard:
     """
 
     def __init__(self, t_end=25.0, dpi=72):
-        import ipywidgets as w
-
-        from . import hardware
-        from .arm import TwoLinkArm
-
         self.t_end = float(validate.positive("t_end", t_end))
-        self._hardware = hardware
         self._inertia = np.diag(TwoLinkArm().M([0.0, np.pi / 2]))
         d = params.PAPER_PR
         style = {"description_width": "initial"}
@@ -386,10 +308,10 @@ class TrackingDashboard:
         nus = nu * ratio
         pr_gains = tuning.pr_gains(nus, delta, kappa)
         pd_gains = tuning.pd_gains(nus, delta)
-        bench = self._hardware.Bench.paper(encoder=params.Encoder(ppr=int(ppr)),
+        bench = hardware.Bench.paper(encoder=params.Encoder(ppr=int(ppr)),
                                            viscous=tuple(damping * self._inertia))
         # Side by side on two cores: PR+G, the slower, here, PD+G in a worker process.
-        pr, pd = bench.simulate([bench.pr(gains=pr_gains), bench.pd(omega_c, gains=pd_gains)],
+        pr, pd = experiments.run(bench, [bench.pr(gains=pr_gains), bench.pd(omega_c, gains=pd_gains)],
                                 self.t_end, workers=2)
         return {"pd": pd, "pr": pr}
 
@@ -402,8 +324,6 @@ class TrackingDashboard:
             The runs, or None when the settings fail (the figure is kept and the line
             says why).
         """
-        from .simulate import DivergenceError
-
         values = {**self.settings(), **settings}
         try:
             runs = self.simulate(**values)
@@ -426,8 +346,6 @@ class TrackingDashboard:
         return runs
 
     def _ipython_display_(self):
-        from IPython.display import display
-
         display(self.widget)
 
 

@@ -44,13 +44,19 @@ import math
 
 import numpy as np
 
-from . import validate
+from . import progressbar, tuning, validate
 from .quasipoly import QuasiPolynomial
 
-__all__ = ["Optimum", "Boundaries", "Dominance", "optimum", "boundaries", "active_boundaries",
-           "boundary_check",
+__all__ = ["Optimum", "Boundaries", "Dominance", "Picture", "SIGMA_FRACTIONS", "U_MAX", "V_MAX",
+           "optimum", "boundaries", "active_boundaries", "boundary_check", "window", "picture",
            "spectral_abscissa_map", "sigma_stable", "pr_spectral_abscissa", "dominance",
            "dominance_sweep", "root_paths", "pade_roots"]
+
+SIGMA_FRACTIONS = (0.3, 0.5, 0.7, 0.85, 0.95, 0.99)
+"""The sigmas drawn in Figures 3 and 4, as fractions of sigma*."""
+
+U_MAX, V_MAX = 2.75, 2.3
+"""The window of the pictures in units of the optimum: kR / kR* <= U_MAX, T / T* <= V_MAX."""
 
 
 @dataclass(frozen=True)
@@ -208,7 +214,7 @@ def spectral_abscissa_map(kP, damping, kR, T, order=8, progress=False, check=0):
     order : int
         Order q of the [q/q] Pade predictor, 2 <= q <= 16.
     progress : bool
-        Show a progress bar when running in a Jupyter kernel (`prr.widgets.progress`).
+        Show a progress bar where a person watches (`prr.progressbar.bar`).
     check : int
         Spot check: this many grid points (a fixed pseudo-random choice) are recomputed
         by the verified `QuasiPolynomial.spectral_abscissa`, >= 0.
@@ -239,14 +245,13 @@ def spectral_abscissa_map(kP, damping, kR, T, order=8, progress=False, check=0):
     if not (isinstance(order, (int, np.integer)) and 2 <= order <= 16):
         raise ValueError(f"order must be an integer in [2, 16], got {order!r}")
     out = np.empty((T.size, kR.size))
-    bar = _progress(T.size, "spectral abscissa", progress)
     rows = max(1, min(T.size, 20000 // max(kR.size, 1)))
-    for start in range(0, T.size, rows):
-        sl = slice(start, start + rows)
-        KR, TT = np.meshgrid(kR, T[sl])
-        out[sl] = pr_spectral_abscissa(kP, d, KR.ravel(), TT.ravel(), order).reshape(KR.shape)
-        bar(min(start + rows, T.size))
-    bar(None)
+    with progressbar.bar(T.size, "spectral abscissa", progress) as bar:
+        for start in range(0, T.size, rows):
+            sl = slice(start, start + rows)
+            KR, TT = np.meshgrid(kR, T[sl])
+            out[sl] = pr_spectral_abscissa(kP, d, KR.ravel(), TT.ravel(), order).reshape(KR.shape)
+            bar.update(KR.shape[0])
     if not (isinstance(check, (int, np.integer)) and check >= 0):
         raise ValueError(f"check must be an integer >= 0, got {check!r}")
     rng = np.random.default_rng(12345)
@@ -441,8 +446,6 @@ def dominance(nu, delta, kappa, rtol=1e-3):
     >>> r.multiplicity, r.right, r.dominant
     (3, 0, True)
     """
-    from . import tuning
-
     rtol = float(validate.positive("rtol", rtol))
     if rtol > 0.1:
         raise ValueError(f"rtol must be in (0, 0.1], got {rtol}")
@@ -469,14 +472,6 @@ def _check_loop(kP, damping, need_triple=True):
 def _clip(kR, T, kR_max, T_max):
     inside = (kR >= 0) & (kR <= kR_max) & (T >= 0) & (T <= T_max)
     return np.where(inside, kR, np.nan), np.where(inside, T, np.nan)
-
-
-def _progress(total, description, enabled):
-    if not enabled:
-        return lambda done: None
-    from . import widgets
-
-    return widgets.progress(total, description)
 
 
 def root_paths(kP, damping, kR, T, n=3):
@@ -537,7 +532,7 @@ def pade_roots(kP, damping, kR, T, order):
     >>> len(r), bool(abs(r[0].real + o.sigma) < 0.05 * o.sigma)
     (8, True)
     """
-    import control
+    import control      # deferred: python-control takes about a second to import
 
     kP, d = _check_loop(kP, damping, need_triple=False)
     kR = float(validate.real("kR", kR))
@@ -558,7 +553,7 @@ def dominance_sweep(nu, delta, kappa, progress=False):
     nu, delta, kappa : sequence of float
         Values to combine; combinations with no real triple root are skipped.
     progress : bool
-        Show a progress bar in a Jupyter kernel.
+        Show a progress bar where a person watches (`prr.progressbar.bar`).
 
     Returns
     -------
@@ -573,12 +568,11 @@ def dominance_sweep(nu, delta, kappa, progress=False):
     """
     combos = [(a, b, c) for a in np.atleast_1d(nu) for b in np.atleast_1d(delta)
               for c in np.atleast_1d(kappa) if a**2 * (1 - b**2) + c > 0]
-    bar = _progress(len(combos), "dominance sweep", progress)
     out = []
-    for i, (a, b, c) in enumerate(combos):
-        out.append((float(a), float(b), float(c), dominance(a, b, c)))
-        bar(i + 1)
-    bar(None)
+    with progressbar.bar(len(combos), "dominance sweep", progress) as bar:
+        for a, b, c in combos:
+            out.append((float(a), float(b), float(c), dominance(a, b, c)))
+            bar.update(1)
     return out
 
 
@@ -697,3 +691,112 @@ def boundary_check(kP, damping, sigma, kR_max, T_max, points=40, step=0.002):
             sides.append(P.spectral_abscissa() < -sigma)
         confirmed += sides[0] != sides[1]
     return len(chosen), confirmed
+
+
+def window(opt):
+    """The (kR_max, T_max) window that frames an optimum in the pictures.
+
+    Parameters
+    ----------
+    opt : Optimum
+        From `optimum`.
+
+    Returns
+    -------
+    tuple of float
+        ``(U_MAX * kR*, V_MAX * T*)``.
+
+    Examples
+    --------
+    >>> [round(x, 4) for x in window(optimum(2696, 70))]
+    [1194.9806, 0.06]
+    """
+    if not isinstance(opt, Optimum):
+        raise TypeError(f"opt must be a prr.regions.Optimum, got {opt!r}")
+    return U_MAX * opt.kR, V_MAX * opt.T
+
+
+@dataclass(frozen=True)
+class Picture:
+    """Everything Figures 3 and 4 draw for one joint, computed by `picture`.
+
+    Attributes
+    ----------
+    kP, damping : float
+        The loop.
+    optimum : Optimum
+        Its maximal decay point.
+    kR_max, T_max : float
+        The window.
+    boundaries : list of Boundaries
+        One per sigma drawn, clipped to the window.
+    active : list of Boundaries or None
+        The parts of each that bound the sigma-stable region (`active_boundaries`).
+    kR, T, alpha : ndarray or None
+        The grid and its spectral abscissa (`spectral_abscissa_map`), if computed.
+    """
+
+    kP: float
+    damping: float
+    optimum: Optimum
+    kR_max: float
+    T_max: float
+    boundaries: list
+    active: object = None
+    kR: object = None
+    T: object = None
+    alpha: object = None
+
+    @property
+    def sigmas(self):
+        """The sigmas drawn, one per boundary."""
+        return [b.sigma for b in self.boundaries]
+
+
+def picture(kP, damping, fractions=SIGMA_FRACTIONS, n=400, active=True, grid=0, check=0,
+            progress=False):
+    """The boundaries and the decay-rate map of Figures 3 and 4 for one loop.
+
+    Parameters
+    ----------
+    kP, damping : float
+        The loop s^2 + d s + kP - kR e^{-sT}.
+    fractions : sequence of float
+        The sigmas drawn, as fractions of sigma* in (0, 1).
+    n : int
+        Points per boundary curve (`boundaries`).
+    active : bool
+        Also mark the parts that bound the region (`active_boundaries`).
+    grid : int
+        Points per side of the decay-rate map (0: no map).
+    check, progress
+        As in `spectral_abscissa_map`.
+
+    Returns
+    -------
+    Picture
+
+    See Also
+    --------
+    prr.plots.sigma_regions : draws a Picture.
+
+    Examples
+    --------
+    >>> p = picture(2696, 70, fractions=(0.5,), n=50)
+    >>> round(p.sigmas[0] / p.optimum.sigma, 6), p.alpha is None
+    (0.5, True)
+    """
+    opt = optimum(kP, damping)
+    kR_max, T_max = window(opt)
+    fractions = validate.positive("fractions", fractions).reshape(-1)
+    if np.any(fractions >= 1):
+        raise ValueError(f"fractions must lie in (0, 1), got {fractions.tolist()}")
+    curves = [boundaries(kP, damping, f * opt.sigma, kR_max, T_max, n=n) for f in fractions]
+    marked = [active_boundaries(kP, damping, b) for b in curves] if active else None
+    if not (isinstance(grid, (int, np.integer)) and grid >= 0):
+        raise ValueError(f"grid must be an integer >= 0, got {grid!r}")
+    kR = T = alpha = None
+    if grid:
+        kR, T = np.linspace(0, kR_max, grid), np.linspace(0, T_max, grid)
+        alpha = spectral_abscissa_map(kP, damping, kR, T, check=check, progress=progress)
+    return Picture(float(kP), float(damping), opt, kR_max, T_max, curves, marked, kR, T, alpha)

@@ -1,11 +1,11 @@
-"""prr.sigma: the optimum against prr.tuning, D-subdivision boundaries against the
+"""prr.regions: the optimum against prr.tuning, D-subdivision boundaries against the
 quasi-polynomial, and the analytic boundaries against the verified root finder."""
 import math
 
 import numpy as np
 import pytest
 
-from prr import sigma, tuning
+from prr import regions, tuning
 from prr.quasipoly import QuasiPolynomial
 
 GAINS = tuning.paper_pr_gains()
@@ -15,7 +15,7 @@ JOINTS = [0, 1]
 @pytest.mark.parametrize("nu, delta, kappa", [(50, 0.7, 196), (45, 0.7, 196), (20, 0.2, 0), (80, 1.3, 5000)])
 def test_optimum_matches_tuning_rule(nu, delta, kappa):
     g = tuning.pr_gains(nu, delta, kappa)
-    o = sigma.optimum(g.kP, g.damping)
+    o = regions.optimum(g.kP, g.damping)
     assert o.sigma == pytest.approx(g.sigma, rel=1e-13)
     assert o.kR == pytest.approx(g.kR, rel=1e-13)
     assert o.T == pytest.approx(g.T, rel=1e-13)
@@ -23,7 +23,7 @@ def test_optimum_matches_tuning_rule(nu, delta, kappa):
 
 @pytest.mark.parametrize("joint, kR, T, s", [(0, 434.538, 0.026, 73.353), (1, 368.070, 0.0285, 66.553)])
 def test_optimum_matches_paper_values(joint, kR, T, s):
-    o = sigma.optimum(GAINS.kP[joint], GAINS.damping[joint])
+    o = regions.optimum(GAINS.kP[joint], GAINS.damping[joint])
     assert round(o.kR, 3) == kR
     assert abs(o.T - T) < 1e-3
     assert abs(o.sigma - s) < 2e-3
@@ -34,7 +34,7 @@ def test_optimum_matches_paper_values(joint, kR, T, s):
 def test_boundary_points_are_roots(joint, frac):
     kP, d = GAINS.kP[joint], GAINS.damping[joint]
     s = frac * GAINS.sigma[joint]
-    b = sigma.boundaries(kP, d, s, 1500, 0.08)
+    b = regions.boundaries(kP, d, s, 1500, 0.08)
     kR, T = b.real
     ok = np.isfinite(kR)
     for kRi, Ti in zip(kR[ok][::40], T[ok][::40]):
@@ -52,8 +52,8 @@ def test_boundary_points_are_roots(joint, frac):
 @pytest.mark.parametrize("joint", JOINTS)
 def test_boundaries_collapse_at_sigma_star(joint):
     kP, d = GAINS.kP[joint], GAINS.damping[joint]
-    o = sigma.optimum(kP, d)
-    b = sigma.boundaries(kP, d, o.sigma, 1500, 0.08, n=2000)
+    o = regions.optimum(kP, d)
+    b = regions.boundaries(kP, d, o.sigma, 1500, 0.08, n=2000)
     kR, T = b.real
     assert np.nanmin(np.hypot(kR / o.kR - 1, T / o.T - 1)) < 2e-3
     kR0, T0, _ = b.complex[0]
@@ -83,9 +83,9 @@ def _crossing(curves, origin, direction):
 def test_d_subdivision_agrees_with_root_finder(joint, frac):
     """Just inside an analytic boundary the root finder says sigma-stable; just outside not."""
     kP, d = GAINS.kP[joint], GAINS.damping[joint]
-    o = sigma.optimum(kP, d)
+    o = regions.optimum(kP, d)
     s = frac * o.sigma
-    b = sigma.boundaries(kP, d, s, 3000, 0.12, n=800)
+    b = regions.boundaries(kP, d, s, 3000, 0.12, n=800)
     scale = np.array([o.kR, o.T])
     curves = [(b.real[0] / scale[0], b.real[1] / scale[1])]
     curves += [(kR / scale[0], T / scale[1]) for kR, T, _ in b.complex]
@@ -113,7 +113,7 @@ def test_fast_map_agrees_with_verified_finder(joint):
     rng = np.random.default_rng(joint)
     kR = np.concatenate([[0.0, GAINS.kR[joint]], rng.uniform(0, 1500, 14)])
     T = np.concatenate([[0.0, GAINS.T[joint]], rng.uniform(0, 0.08, 6)])
-    A = sigma.spectral_abscissa_map(kP, d, kR, T)
+    A = regions.spectral_abscissa_map(kP, d, kR, T)
     assert A.shape == (T.size, kR.size)
     for i in range(T.size):
         for j in range(0, kR.size, 3):
@@ -123,89 +123,89 @@ def test_fast_map_agrees_with_verified_finder(joint):
 
 
 def test_fast_map_at_zero_delay_is_the_polynomial():
-    A = sigma.spectral_abscissa_map(2696, 70, [0.0, 2000.0, 5000.0], [0.0])
+    A = regions.spectral_abscissa_map(2696, 70, [0.0, 2000.0, 5000.0], [0.0])
     want = [max(np.roots([1, 70, 2696 - k]).real) for k in (0.0, 2000.0, 5000.0)]
     assert np.allclose(A[0], want, rtol=1e-12)
 
 
 def test_sigma_stable_region_contains_optimum_only_below_sigma_star():
-    o = sigma.optimum(2696, 70)
+    o = regions.optimum(2696, 70)
     kR = o.kR * np.array([0.9, 1.0, 1.1])
     T = o.T * np.array([0.9, 1.0, 1.1])
-    assert sigma.sigma_stable(2696, 70, 0.9 * o.sigma, kR, T)[1, 1]
-    assert not sigma.sigma_stable(2696, 70, 1.001 * o.sigma, kR, T).any()
+    assert regions.sigma_stable(2696, 70, 0.9 * o.sigma, kR, T)[1, 1]
+    assert not regions.sigma_stable(2696, 70, 1.001 * o.sigma, kR, T).any()
 
 
 @pytest.mark.parametrize("nu, delta, kappa", [(50, 0.7, 196), (45, 0.7, 196), (10, 0.1, 0), (100, 0.95, 2000)])
 def test_dominance(nu, delta, kappa):
-    r = sigma.dominance(nu, delta, kappa)
+    r = regions.dominance(nu, delta, kappa)
     assert r.multiplicity == 3 and r.right == 0 and r.dominant
 
 
 def test_bad_input_raises():
     with pytest.raises(ValueError, match="kP must be > damping"):
-        sigma.optimum(100, 30)
+        regions.optimum(100, 30)
     with pytest.raises(ValueError, match="sigma must be >= 0"):
-        sigma.boundaries(2696, 70, -1, 1000, 0.05)
+        regions.boundaries(2696, 70, -1, 1000, 0.05)
     with pytest.raises(ValueError, match="T_max must be > 0"):
-        sigma.boundaries(2696, 70, 10, 1000, 0)
+        regions.boundaries(2696, 70, 10, 1000, 0)
     with pytest.raises(ValueError, match="n must be an integer >= 10"):
-        sigma.boundaries(2696, 70, 10, 1000, 0.05, n=3)
+        regions.boundaries(2696, 70, 10, 1000, 0.05, n=3)
     with pytest.raises(ValueError, match="T must be >= 0"):
-        sigma.spectral_abscissa_map(2696, 70, [1.0], [-0.1])
+        regions.spectral_abscissa_map(2696, 70, [1.0], [-0.1])
     with pytest.raises(ValueError, match="order must be"):
-        sigma.spectral_abscissa_map(2696, 70, [1.0], [0.1], order=1)
+        regions.spectral_abscissa_map(2696, 70, [1.0], [0.1], order=1)
     with pytest.raises(ValueError, match="rtol must be"):
-        sigma.dominance(50, 0.7, 196, rtol=0.5)
+        regions.dominance(50, 0.7, 196, rtol=0.5)
 
 
 @pytest.mark.parametrize("joint", JOINTS)
 @pytest.mark.parametrize("frac", [0.3, 0.6, 0.9])
 def test_boundary_check_confirms_every_tested_point(joint, frac):
     kP, d = GAINS.kP[joint], GAINS.damping[joint]
-    o = sigma.optimum(kP, d)
-    tested, confirmed = sigma.boundary_check(kP, d, frac * o.sigma, 2.75 * o.kR, 2.3 * o.T, points=12)
+    o = regions.optimum(kP, d)
+    tested, confirmed = regions.boundary_check(kP, d, frac * o.sigma, 2.75 * o.kR, 2.3 * o.T, points=12)
     assert tested >= 6 and confirmed == tested
 
 
 def test_pade_roots_and_root_paths():
-    o = sigma.optimum(2696, 70)
-    exact = sigma.root_paths(2696, 70, o.kR, o.T, n=3)[0]
+    o = regions.optimum(2696, 70)
+    exact = regions.root_paths(2696, 70, o.kR, o.T, n=3)[0]
     assert np.allclose(exact, -o.sigma, rtol=1e-5)
-    err = [abs(sigma.pade_roots(2696, 70, o.kR, o.T, q)[0].real + o.sigma) for q in (2, 4, 6)]
+    err = [abs(regions.pade_roots(2696, 70, o.kR, o.T, q)[0].real + o.sigma) for q in (2, 4, 6)]
     assert err[0] > err[1] > err[2]
     with pytest.raises(ValueError, match="order must be"):
-        sigma.pade_roots(2696, 70, o.kR, o.T, 0)
+        regions.pade_roots(2696, 70, o.kR, o.T, 0)
 
 
 def test_dominance_sweep_skips_invalid_designs():
-    rows = sigma.dominance_sweep([20, 50], [0.5, 1.5], [0, 100])
+    rows = regions.dominance_sweep([20, 50], [0.5, 1.5], [0, 100])
     assert all(r[3].dominant for r in rows)
     assert len(rows) == 4    # delta = 1.5 needs kappa > nu^2 (delta^2 - 1) >= 500: skipped
 
 
 def test_map_spot_check_and_fallback(monkeypatch):
-    o = sigma.optimum(2696, 70)
+    o = regions.optimum(2696, 70)
     kR = np.linspace(0, 2 * o.kR, 12)
     T = np.linspace(0, 2 * o.T, 9)
-    A = sigma.spectral_abscissa_map(2696, 70, kR, T, check=30)
+    A = regions.spectral_abscissa_map(2696, 70, kR, T, check=30)
     # force every point onto the verified fallback: same map
-    monkeypatch.setattr(sigma, "_newton_pr", lambda z, *a, **k: np.full(z.shape, np.nan + 0j))
-    B = sigma.spectral_abscissa_map(2696, 70, kR, T)
+    monkeypatch.setattr(regions, "_newton_pr", lambda z, *a, **k: np.full(z.shape, np.nan + 0j))
+    B = regions.spectral_abscissa_map(2696, 70, kR, T)
     assert np.allclose(A, B, rtol=1e-6, atol=1e-9)
     with pytest.raises(ValueError, match="check must be"):
-        sigma.spectral_abscissa_map(2696, 70, kR, T, check=-1)
+        regions.spectral_abscissa_map(2696, 70, kR, T, check=-1)
 
 
 def test_map_spot_check_raises_on_disagreement(monkeypatch):
-    monkeypatch.setattr(sigma, "pr_spectral_abscissa", lambda kP, d, kR, T, order: np.zeros(np.shape(kR)))
+    monkeypatch.setattr(regions, "pr_spectral_abscissa", lambda kP, d, kR, T, order: np.zeros(np.shape(kR)))
     with pytest.raises(RuntimeError, match="fast path gives"):
-        sigma.spectral_abscissa_map(2696, 70, [100.0, 400.0], [0.01, 0.02], check=2)
+        regions.spectral_abscissa_map(2696, 70, [100.0, 400.0], [0.01, 0.02], check=2)
 
 
 @pytest.mark.parametrize("kR, T", [(-2866.585, 0.22262), (-1690.447, 0.23039), (-1452.672, 0.21990), (3000.0, 0.25)])
 def test_fast_path_escalates_when_s_T_is_large(kR, T):
     """|s T| beyond the Pade order: the fast path must not miss the rightmost root."""
-    got = sigma.pr_spectral_abscissa(10000, 20, np.array([kR]), np.array([T]))[0]
+    got = regions.pr_spectral_abscissa(10000, 20, np.array([kR]), np.array([T]))[0]
     ref = QuasiPolynomial.pr(10000, kR, T, 20).spectral_abscissa()
     assert abs(got - ref) <= 1e-8 * max(1.0, abs(ref))
