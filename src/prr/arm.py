@@ -20,13 +20,15 @@ Manipulators".
 """
 from dataclasses import dataclass, field, replace
 import math
+from types import SimpleNamespace
 
 import numpy as np
 
 from . import params as _params
 from . import validate
 
-__all__ = ["TwoLinkArm", "lagrangian_model"]
+__all__ = ["TwoLinkArm", "lagrangian_model", "SCALAR", "ARRAY", "kernel_math", "mass_entries",
+           "mass_times", "gravity", "coriolis_times", "inverse_dynamics", "accelerations"]
 
 # IK tolerance on |cos q2| - 1: rounding in x^2 + y^2 at the workspace boundary.
 _IK_TOL = 1e-12
@@ -146,11 +148,9 @@ class TwoLinkArm:
     def M(self, q):
         """Inertia matrix M(q) of (26), shape (..., 2, 2)."""
         q = _pair("q", q)
-        a, b, c, _, _ = self._k
-        c2 = np.cos(q[..., 1])
-        m12 = c + b * c2
-        return np.stack([np.stack([a + 2 * b * c2, m12], -1),
-                         np.stack([m12, np.full_like(c2, c)], -1)], -2)
+        m11, m12, m22 = mass_entries(self._k, q[..., 1], ARRAY)
+        return np.stack([np.stack([m11, m12], -1),
+                         np.stack([m12, np.full_like(m11, m22)], -1)], -2)
 
     def C(self, q, dq):
         """Coriolis matrix from the Christoffel symbols of M, shape (..., 2, 2).
@@ -188,9 +188,7 @@ class TwoLinkArm:
     def G(self, q):
         """Gravity vector G(q) of (26), shape (..., 2)."""
         q = _pair("q", q)
-        _, _, _, g1, g2 = self._k
-        s12 = np.sin(q[..., 0] + q[..., 1])
-        return np.stack([g1 * np.sin(q[..., 0]) + g2 * s12, g2 * s12], -1)
+        return np.stack(gravity(self._k, q[..., 0], q[..., 1], ARRAY), -1)
 
     def friction(self, dq):
         """Viscous friction torque D dq, shape (..., 2)."""
@@ -209,7 +207,7 @@ class TwoLinkArm:
         q, dq, tau = _pair("q", q), _pair("dq", dq), _pair("tau", tau)
         q, dq, tau = np.broadcast_arrays(q, dq, tau)
         ddq1, ddq2 = accelerations(self._k, self.D, q[..., 0], q[..., 1], dq[..., 0], dq[..., 1],
-                                   tau[..., 0], tau[..., 1], np.sin, np.cos)
+                                   tau[..., 0], tau[..., 1], ARRAY)
         return np.stack([ddq1, ddq2], -1)
 
     def kinetic_energy(self, q, dq):
@@ -314,25 +312,80 @@ def _constants(p, g):
     return (a, b, c, (p.m1 * p.l1 + p.m2 * p.L1) * g, p.m2 * p.l2 * g)
 
 
-def accelerations(k, D, q1, q2, dq1, dq2, tau1, tau2, sin=math.sin, cos=math.cos):
-    """ddq of (26) from scalars (floats, or numpy arrays with ``sin=np.sin``).
+SCALAR = SimpleNamespace(sin=math.sin, cos=math.cos, sqrt=math.sqrt, atan2=math.atan2, round=round)
+"""The functions of the scalar kernels: plain floats, the hot loop of a single run."""
+
+ARRAY = SimpleNamespace(sin=np.sin, cos=np.cos, sqrt=np.sqrt, atan2=np.arctan2, round=np.round)
+"""The same functions on numpy arrays: a vectorized batch, or an array of samples."""
+
+
+def kernel_math(batch):
+    """`SCALAR` for a single run (``batch`` None), `ARRAY` for a batch of runs."""
+    return SCALAR if batch is None else ARRAY
+
+
+def mass_entries(k, q2, m=SCALAR):
+    """(M11, M12, M22) of M(q) in (26); `k` are the `TwoLinkArm.constants`."""
+    a, b, c, _, _ = k
+    b2 = b * m.cos(q2)
+    return a + 2 * b2, c + b2, c
+
+
+def mass_times(k, q2, v1, v2, m=SCALAR):
+    """M(q) v, the inertia matrix of (26) times v, from scalars (or arrays with ARRAY).
+
+    Examples
+    --------
+    >>> k = TwoLinkArm().constants
+    >>> [round(x, 6) for x in mass_times(k, 0.3, 1.0, 0.0)]
+    [0.02883, 0.004545]
+    """
+    m11, m12, m22 = mass_entries(k, q2, m)
+    return m11 * v1 + m12 * v2, m12 * v1 + m22 * v2
+
+
+def gravity(k, q1, q2, m=SCALAR):
+    """G(q) of (26) from scalars (or arrays with ARRAY)."""
+    _, _, _, g1, g2 = k
+    gs = g2 * m.sin(q1 + q2)
+    return g1 * m.sin(q1) + gs, gs
+
+
+def coriolis_times(k, q2, dq1, dq2, m=SCALAR):
+    """C(q, dq) dq = h (-(2 dq1 + dq2) dq2, dq1^2) with h = b sin q2."""
+    h = k[1] * m.sin(q2)
+    return -h * (2 * dq1 + dq2) * dq2, h * dq1 * dq1
+
+
+def inverse_dynamics(k, q1, q2, u1, u2, m=SCALAR):
+    """M(q) u + G(q): the torque (11) of the computed-torque controllers for the
+    outer-loop acceleration u (Coriolis terms left to the feedback, as in (11))."""
+    t1, t2 = mass_times(k, q2, u1, u2, m)
+    g1, g2 = gravity(k, q1, q2, m)
+    return t1 + g1, t2 + g2
+
+
+def accelerations(k, D, q1, q2, dq1, dq2, tau1, tau2, m=SCALAR):
+    """ddq = M^-1 (tau - C dq - G - D dq) of (26) from scalars (or arrays with ARRAY).
 
     The hot loop of `prr.simulate`: plain arithmetic, no small arrays. `k` are the
-    `TwoLinkArm.constants`, `D` the friction diagonal (or None for D = 0); tau1, tau2 are the torques
-    applied to the joints (any extra friction already subtracted).
+    `TwoLinkArm.constants`, `D` the friction diagonal (or None for D = 0); tau1, tau2 are
+    the torques applied to the joints (any extra friction already subtracted).
+
+    Examples
+    --------
+    >>> k = TwoLinkArm().constants
+    >>> accelerations(k, None, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    (0.0, 0.0)
     """
-    a, b, c, g1, g2 = k
-    c2 = cos(q2)
-    h = b * sin(q2)
-    s12 = sin(q1 + q2)
-    m11 = a + 2 * b * c2
-    m12 = c + b * c2
-    r1 = tau1 + h * (2 * dq1 + dq2) * dq2 - g1 * sin(q1) - g2 * s12
-    r2 = tau2 - h * dq1 * dq1 - g2 * s12
+    m11, m12, m22 = mass_entries(k, q2, m)
+    cq1, cq2 = coriolis_times(k, q2, dq1, dq2, m)
+    g1, g2 = gravity(k, q1, q2, m)
+    r1, r2 = tau1 - cq1 - g1, tau2 - cq2 - g2
     if D is not None:                    # None: the frictionless arm, two products fewer
         r1, r2 = r1 - D[0] * dq1, r2 - D[1] * dq2
-    det = m11 * c - m12 * m12
-    return (c * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det
+    det = m11 * m22 - m12 * m12
+    return (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det
 
 
 def lagrangian_model(arm=None):

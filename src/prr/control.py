@@ -38,18 +38,15 @@ Robot Manipulators".
 """
 import functools
 import math
-from types import SimpleNamespace
 
 import numpy as np
 
 from . import params, tuning, validate
-from .arm import TwoLinkArm
+from .arm import TwoLinkArm, inverse_dynamics, kernel_math
 from .trajectory import PaperTrajectory
 
 __all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients"]
 
-_MATH = SimpleNamespace(sin=math.sin, cos=math.cos)
-_NUMPY = SimpleNamespace(sin=np.sin, cos=np.cos)
 
 
 @functools.lru_cache(maxsize=8)
@@ -187,12 +184,11 @@ class Controller:
         self.batch = batch
         self.model = models if len(models) > 1 else models[0]
         ks = np.array([m.constants for m in models])       # (runs, 5)
+        self._m = kernel_math(batch)
         if batch is None:
             self._k = tuple(float(v) for v in ks[0])
-            self._m = _MATH
         else:
             self._k = tuple(np.broadcast_to(ks[:, i], (batch,)).copy() for i in range(5))
-            self._m = _NUMPY
         self.reference = (_default_reference(self.sample_time, 25.0) if reference is None
                           else reference)
         if not hasattr(self.reference, "at"):
@@ -206,12 +202,7 @@ class Controller:
         raise NotImplementedError
 
     def _torque(self, q1, q2, u1, u2):
-        a, b, c, g1, g2 = self._k
-        m = self._m
-        c2 = m.cos(q2)
-        m12 = c + b * c2
-        gs = g2 * m.sin(q1 + q2)
-        return ((a + 2 * b * c2) * u1 + m12 * u2 + g1 * m.sin(q1) + gs, m12 * u1 + c * u2 + gs)
+        return inverse_dynamics(self._k, q1, q2, u1, u2, self._m)
 
     def settings(self):
         """The settings that define this controller, as a dict."""

@@ -33,7 +33,7 @@ import math
 import numpy as np
 
 from . import params, validate
-from .arm import TwoLinkArm
+from .arm import ARRAY, SCALAR, TwoLinkArm, mass_times
 from .control import PDG, PRG
 
 __all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "quantize",
@@ -264,11 +264,8 @@ class LoopDamping:
         self._k = self.arm.constants
 
     def __call__(self, dq1, dq2, q1, q2):
-        a, b, c, _, _ = self._k
-        c2 = math.cos(q2) if np.ndim(q2) == 0 else np.cos(q2)
-        v1, v2 = self.damping[0] * dq1, self.damping[1] * dq2
-        m12 = c + b * c2
-        return (a + 2 * b * c2) * v1 + m12 * v2, m12 * v1 + c * v2
+        m = SCALAR if np.ndim(q2) == 0 else ARRAY
+        return mass_times(self._k, q2, self.damping[0] * dq1, self.damping[1] * dq2, m)
 
 
 @dataclass(frozen=True)

@@ -33,7 +33,7 @@ import multiprocessing
 import numpy as np
 
 from . import params, tuning, validate
-from .arm import TwoLinkArm, accelerations
+from .arm import TwoLinkArm, accelerations, inverse_dynamics, kernel_math
 from .control import Controller
 from .dde import solve_dde
 from .trajectory import PaperTrajectory
@@ -143,10 +143,7 @@ def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps
     if abs(K * Ts - t_end) > 1e-9 * t_end:
         raise ValueError(f"t_end must be a whole number of sample times ({Ts:g} s), got {t_end!r}")
     plants, k, D = _plant_constants(plant, batch)
-    if batch is None:
-        sin, cos = math.sin, math.cos
-    else:
-        sin, cos = np.sin, np.cos
+    m = kernel_math(batch)
     ref0 = controller.reference.at(0.0)
     q0 = ref0[:2] if q0 is None else q0
     q0, dq0 = _initial("q0", q0, batch), _initial("dq0", dq0, batch)
@@ -161,15 +158,15 @@ def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps
     # f is called four times a sample: one closure per kind of friction, no test inside.
     if friction is None:
         def f(q1, q2, dq1, dq2, u1, u2):
-            return accelerations(k, D, q1, q2, dq1, dq2, u1, u2, sin, cos)
+            return accelerations(k, D, q1, q2, dq1, dq2, u1, u2, m)
     elif getattr(friction, "needs_q", False):
         def f(q1, q2, dq1, dq2, u1, u2):
             f1, f2 = friction(dq1, dq2, q1, q2)
-            return accelerations(k, D, q1, q2, dq1, dq2, u1 - f1, u2 - f2, sin, cos)
+            return accelerations(k, D, q1, q2, dq1, dq2, u1 - f1, u2 - f2, m)
     else:
         def f(q1, q2, dq1, dq2, u1, u2):
             f1, f2 = friction(dq1, dq2)
-            return accelerations(k, D, q1, q2, dq1, dq2, u1 - f1, u2 - f2, sin, cos)
+            return accelerations(k, D, q1, q2, dq1, dq2, u1 - f1, u2 - f2, m)
 
     if batch is None:
         def bad(q1, q2, dq1, dq2):
@@ -493,17 +490,11 @@ def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None,
     T1, T2 = map(float, validate.positive("T", gains.T))
     kc, kp, D = model.constants, plant.constants, plant.D
     at = reference.at
-    sin, cos = math.sin, math.cos
-
     def torque(t, q1, q2, ed1, ed2):
         r1, r2, _, _, ddr1, ddr2 = at(t)
         u1 = ddr1 + kP1 * (r1 - q1) - kR1 * ed1
         u2 = ddr2 + kP2 * (r2 - q2) - kR2 * ed2
-        a, b, c, g1, g2 = kc
-        c2 = cos(q2)
-        m12 = c + b * c2
-        gs = g2 * sin(q1 + q2)
-        return (a + 2 * b * c2) * u1 + m12 * u2 + g1 * sin(q1) + gs, m12 * u1 + c * u2 + gs
+        return inverse_dynamics(kc, q1, q2, u1, u2)
 
     def delayed_errors(t, xd):
         return at(t - T1)[0] - xd[0][0], at(t - T2)[1] - xd[1][1]

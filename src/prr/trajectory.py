@@ -34,18 +34,15 @@ Section V and eq (27) of "Proportional Retarded Control of Robot Manipulators".
 """
 from dataclasses import dataclass
 import math
-from types import SimpleNamespace
 
 import numpy as np
 
 from . import validate
-from .arm import TwoLinkArm
+from .arm import ARRAY, SCALAR, TwoLinkArm
 
 __all__ = ["CartesianPath", "PAPER_PATH", "PAPER_DURATION", "PaperTrajectory", "SampledReference",
            "quintic"]
 
-_MATH = SimpleNamespace(sin=math.sin, cos=math.cos, sqrt=math.sqrt, atan2=math.atan2, round=round)
-_NUMPY = SimpleNamespace(sin=np.sin, cos=np.cos, sqrt=np.sqrt, atan2=np.arctan2, round=np.round)
 
 PAPER_DURATION = 25.0
 """Length in s of the paper's scenario (the plots of Section V end at 25 s)."""
@@ -234,7 +231,7 @@ class PaperTrajectory:
         ]
         for kind, mask in zip((1, 2, 3, 4), segments):
             if np.any(mask):
-                values = self._evaluate(kind, flat[mask], _NUMPY)
+                values = self._evaluate(kind, flat[mask], ARRAY)
                 for i in range(6):
                     out[i, mask] = values[i]
         shape = t.shape + (2,)
@@ -264,7 +261,7 @@ class PaperTrajectory:
             return (*self._qA, 0.0, 0.0, 0.0, 0.0)
         if kind == 2:
             return (*self._qB, 0.0, 0.0, 0.0, 0.0)
-        return tuple(float(v) for v in self._evaluate(kind, t, _MATH))
+        return tuple(float(v) for v in self._evaluate(kind, t, SCALAR))
 
     def _evaluate(self, kind, t, m):
         P = self.path
@@ -299,7 +296,7 @@ class PaperTrajectory:
         L1, L2 = self.arm.params.L1, self.arm.params.L2
         c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
         one_minus = 1 - c2 * c2
-        if m is _MATH:
+        if m is SCALAR:
             one_minus = max(one_minus, 0.0)
         else:
             one_minus = np.maximum(one_minus, 0.0)   # the workspace was checked at construction
