@@ -126,7 +126,7 @@ def test_sampled_reference_pickles_its_arrays_and_reads_the_same():
     table = SampledReference(REF, 1e-3, 5.0)
     table.at(0.0)                                  # the rows exist, and are not pickled
     copy = pickle.loads(pickle.dumps(table))
-    assert copy._rows is None                      # the rows are rebuilt on first use
+    assert "rows" not in vars(copy)                # the rows are rebuilt on first use
     for t in (0.0, 1.501, 4.999, 7.0):
         assert copy.at(t) == table.at(t)
 

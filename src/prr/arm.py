@@ -34,20 +34,6 @@ __all__ = ["TwoLinkArm", "lagrangian_model", "SCALAR", "ARRAY", "kernel_math", "
 _IK_TOL = 1e-12
 
 
-def _pair(name, value):
-    """`value` as a float array whose last axis has length 2 (one entry per joint)."""
-    try:
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be real numbers, one per joint, got {value!r}") from None
-    if array.ndim == 0 or array.shape[-1] != 2:
-        raise ValueError(f"{name} must have a last axis of length 2 (one entry per joint), "
-                         f"got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got {array!r}")
-    return array
-
-
 @dataclass(frozen=True)
 class TwoLinkArm:
     """The planar two-link arm of Section IV-A with the parameters of Table 1.
@@ -112,10 +98,7 @@ class TwoLinkArm:
         for name in ("l1", "l2"):
             validate.nonnegative(name, getattr(p, name))
         validate.nonnegative("g", self.g)
-        D = validate.nonnegative("D", self.D)
-        if D.shape != (2,):
-            raise ValueError(f"D must hold 2 entries (d1, d2), got {self.D!r}")
-        object.__setattr__(self, "D", (float(D[0]), float(D[1])))
+        object.__setattr__(self, "D", validate.joint_pair("D", self.D, validate.nonnegative))
         object.__setattr__(self, "_k", _constants(p, float(self.g)))
 
     # ----------------------------------------------------------------- helpers
@@ -147,7 +130,7 @@ class TwoLinkArm:
     # ---------------------------------------------------------------- dynamics
     def M(self, q):
         """Inertia matrix M(q) of (26), shape (..., 2, 2)."""
-        q = _pair("q", q)
+        q = validate.joint_array("q", q)
         m11, m12, m22 = mass_entries(self._k, q[..., 1], ARRAY)
         return np.stack([np.stack([m11, m12], -1),
                          np.stack([m12, np.full_like(m11, m22)], -1)], -2)
@@ -158,7 +141,7 @@ class TwoLinkArm:
         C = h [[-dq2, -(dq1 + dq2)], [dq1, 0]] with h = m2 L1 l2 sin q2; dM/dt - 2C is
         skew-symmetric. C(q, dq) dq equals the paper's `C_paper(q, dq) dq`.
         """
-        q, dq = _pair("q", q), _pair("dq", dq)
+        q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         h = self._k[1] * np.sin(q[..., 1])
         d1, d2 = dq[..., 0], dq[..., 1]
         z = np.zeros_like(h * d1)
@@ -171,7 +154,7 @@ class TwoLinkArm:
         C = h [[-2 dq2, -dq2], [dq1, 0]]: the same C dq as `C`, but dM/dt - 2C is not
         skew-symmetric.
         """
-        q, dq = _pair("q", q), _pair("dq", dq)
+        q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         h = self._k[1] * np.sin(q[..., 1])
         d1, d2 = dq[..., 0], dq[..., 1]
         z = np.zeros_like(h * d1)
@@ -180,19 +163,19 @@ class TwoLinkArm:
 
     def dM(self, q, dq):
         """Time derivative dM/dt = sum_i dM/dq_i dq_i along the motion, shape (..., 2, 2)."""
-        q, dq = _pair("q", q), _pair("dq", dq)
+        q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         w = -self._k[1] * np.sin(q[..., 1]) * dq[..., 1]
         z = np.zeros_like(w)
         return np.stack([np.stack([2 * w, w], -1), np.stack([w, z], -1)], -2)
 
     def G(self, q):
         """Gravity vector G(q) of (26), shape (..., 2)."""
-        q = _pair("q", q)
+        q = validate.joint_array("q", q)
         return np.stack(gravity(self._k, q[..., 0], q[..., 1], ARRAY), -1)
 
     def friction(self, dq):
         """Viscous friction torque D dq, shape (..., 2)."""
-        return _pair("dq", dq) * np.asarray(self.D)
+        return validate.joint_array("dq", dq) * np.asarray(self.D)
 
     def forward_dynamics(self, q, dq, tau):
         """Joint accelerations ddq = M^-1 (tau - C dq - G - D dq) of (26), shape (..., 2).
@@ -204,7 +187,7 @@ class TwoLinkArm:
         >>> TwoLinkArm().forward_dynamics([0, 0], [0, 0], [0, 0])
         array([0., 0.])
         """
-        q, dq, tau = _pair("q", q), _pair("dq", dq), _pair("tau", tau)
+        q, dq, tau = validate.joint_array("q", q), validate.joint_array("dq", dq), validate.joint_array("tau", tau)
         q, dq, tau = np.broadcast_arrays(q, dq, tau)
         ddq1, ddq2 = accelerations(self._k, self.D, q[..., 0], q[..., 1], dq[..., 0], dq[..., 1],
                                    tau[..., 0], tau[..., 1], ARRAY)
@@ -212,12 +195,12 @@ class TwoLinkArm:
 
     def kinetic_energy(self, q, dq):
         """K = dq^T M(q) dq / 2 in J, shape (...)."""
-        dq = _pair("dq", dq)
+        dq = validate.joint_array("dq", dq)
         return 0.5 * np.einsum("...i,...ij,...j->...", dq, self.M(q), dq)
 
     def potential_energy(self, q):
         """U = g1 (1 - cos q1) + g2 (1 - cos(q1 + q2)) in J: zero hanging down, shape (...)."""
-        q = _pair("q", q)
+        q = validate.joint_array("q", q)
         _, _, _, g1, g2 = self._k
         return g1 * (1 - np.cos(q[..., 0])) + g2 * (1 - np.cos(q[..., 0] + q[..., 1]))
 
@@ -228,7 +211,7 @@ class TwoLinkArm:
     # -------------------------------------------------------------- kinematics
     def forward_kinematics(self, q):
         """End-effector position (x, y) in m, shape (..., 2)."""
-        q = _pair("q", q)
+        q = validate.joint_array("q", q)
         L1, L2 = self.params.L1, self.params.L2
         q12 = q[..., 0] + q[..., 1]
         return np.stack([L1 * np.sin(q[..., 0]) + L2 * np.sin(q12),
@@ -236,7 +219,7 @@ class TwoLinkArm:
 
     def jacobian(self, q):
         """J(q) = d(x, y)/dq, shape (..., 2, 2); det J = L1 L2 sin q2."""
-        q = _pair("q", q)
+        q = validate.joint_array("q", q)
         L1, L2 = self.params.L1, self.params.L2
         q12 = q[..., 0] + q[..., 1]
         c1, s1, c12, s12 = np.cos(q[..., 0]), np.sin(q[..., 0]), np.cos(q12), np.sin(q12)
@@ -245,7 +228,7 @@ class TwoLinkArm:
 
     def jacobian_dot(self, q, dq):
         """dJ/dt along the motion, shape (..., 2, 2)."""
-        q, dq = _pair("q", q), _pair("dq", dq)
+        q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         L1, L2 = self.params.L1, self.params.L2
         q12 = q[..., 0] + q[..., 1]
         w1, w12 = dq[..., 0], dq[..., 0] + dq[..., 1]

@@ -21,6 +21,7 @@ Examples
 0
 """
 import argparse
+import functools
 import json
 import os
 import sys
@@ -146,17 +147,13 @@ def _figures(args):
         raise ValueError(f"cannot create --out {args.out!r}: {error.strerror}") from None
     g = tuning.paper_pr_gains()
     zoom = (11.0, 11.5) if duration >= 11.5 else (duration / 2, min(duration, duration / 2 + 0.5))
-    cache = {}
-
+    @functools.cache
     def ideal():
-        if "ideal" not in cache:
-            cache["ideal"] = simulate(PDG(), duration), simulate(PRG(), duration)
-        return cache["ideal"]
+        return simulate(PDG(), duration), simulate(PRG(), duration)
 
+    @functools.cache
     def bench():
-        if "bench" not in cache:
-            cache["bench"] = experiments.comparison(t_end=duration)
-        return cache["bench"]
+        return experiments.comparison(t_end=duration)
 
     def region_figure(j):
         pic = regions.picture(float(g.kP[j]), float(g.damping[j]))

@@ -24,6 +24,7 @@ import math
 
 import numpy as np
 from scipy.linalg import expm
+from scipy.signal import find_peaks
 
 from . import params, tuning, validate
 from .quasipoly import QuasiPolynomial
@@ -229,8 +230,10 @@ def peak_decay_rate(t, e, t_min=0.0):
     0.7
     """
     t, e = np.asarray(t, dtype=float), np.abs(np.asarray(e, dtype=float))
-    inner = (e[1:-1] > e[:-2]) & (e[1:-1] >= e[2:]) & (t[1:-1] >= t_min)
-    peaks = np.flatnonzero(inner) + 1
+    if t.shape != e.shape or t.ndim != 1:
+        raise ValueError(f"t and e must be 1-D arrays of equal length, got shapes {t.shape} and {e.shape}")
+    peaks = find_peaks(e)[0]
+    peaks = peaks[t[peaks] >= t_min]
     if peaks.size < 3:
         raise ValueError(f"e must have at least 3 peaks after t_min = {t_min}, got {peaks.size}")
     slope = np.polyfit(t[peaks], np.log(e[peaks]), 1)[0]

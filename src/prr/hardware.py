@@ -52,13 +52,6 @@ BENCH_NOISE_COUNTS = 0.25
 _NOISE_BLOCK = 4096
 
 
-def _pair(name, value, check):
-    v = check(name, value)
-    if v.shape != (2,):
-        raise ValueError(f"{name} must hold 2 entries (joint 1, joint 2), got {value!r}")
-    return float(v[0]), float(v[1])
-
-
 def quantize(q, resolution):
     """The encoder reading of the angle q: the nearest whole count, times the resolution.
 
@@ -174,7 +167,7 @@ class Actuator:
     """
 
     def __init__(self, tau_max=params.ACTUATORS.tau_max, delay=0):
-        self.tau_max = None if tau_max is None else _pair("tau_max", tau_max, validate.positive)
+        self.tau_max = None if tau_max is None else validate.joint_pair("tau_max", tau_max, validate.positive)
         if delay not in (0, 1):
             raise ValueError(f"computation delay must be 0 or 1 samples, got {delay!r}")
         self.delay = int(delay)
@@ -223,8 +216,8 @@ class Friction:
     """
 
     def __init__(self, viscous=(0.0, 0.0), coulomb=(0.0, 0.0), smoothing=0.01):
-        self.viscous = _pair("viscous", viscous, validate.nonnegative)
-        self.coulomb = _pair("coulomb", coulomb, validate.nonnegative)
+        self.viscous = validate.joint_pair("viscous", viscous, validate.nonnegative)
+        self.coulomb = validate.joint_pair("coulomb", coulomb, validate.nonnegative)
         self.smoothing = float(validate.positive("smoothing", smoothing))
 
     def __call__(self, dq1, dq2):
@@ -259,7 +252,7 @@ class LoopDamping:
     needs_q = True
 
     def __init__(self, damping, arm=None):
-        self.damping = _pair("damping", damping, validate.nonnegative)
+        self.damping = validate.joint_pair("damping", damping, validate.nonnegative)
         self.arm = TwoLinkArm() if arm is None else arm
         self._k = self.arm.constants
 
@@ -310,13 +303,13 @@ class Bench:
 
     def __post_init__(self):
         if self.saturation is not None:
-            object.__setattr__(self, "saturation", _pair("saturation", self.saturation, validate.positive))
+            object.__setattr__(self, "saturation", validate.joint_pair("saturation", self.saturation, validate.positive))
         # Build the seams once to check every other setting.
         EncoderReading(self.encoder, self.noise, self.seed)
         Actuator(self.saturation, self.computation_delay)
         Friction(self.viscous, self.coulomb)
-        object.__setattr__(self, "viscous", _pair("viscous", self.viscous, validate.nonnegative))
-        object.__setattr__(self, "coulomb", _pair("coulomb", self.coulomb, validate.nonnegative))
+        object.__setattr__(self, "viscous", validate.joint_pair("viscous", self.viscous, validate.nonnegative))
+        object.__setattr__(self, "coulomb", validate.joint_pair("coulomb", self.coulomb, validate.nonnegative))
 
     @classmethod
     def paper(cls, **changes):

@@ -40,6 +40,7 @@ Examples
 (73.354, 434.538, 0.02607)
 """
 from dataclasses import dataclass
+import functools
 import math
 
 import numpy as np
@@ -335,10 +336,7 @@ def _pade_newton(kP, damping, kR, T, q):
     have missed it: such points are redone with the order R T + 2 (up to 16), and
     beyond that by the verified finder.
     """
-    c = np.array([math.factorial(2 * q - k) * math.factorial(q)
-                  / (math.factorial(2 * q) * math.factorial(k) * math.factorial(q - k))
-                  for k in range(q + 1)])
-    num = c * (-1.0) ** np.arange(q + 1)                 # N_q(mu), ascending
+    num, c = _pade_unit(q)                               # N_q(mu), D_q(mu), ascending
     # (mu^2 + a1 mu + a0) D(mu) - b N(mu), ascending, degree q + 2, leading c_q
     a1 = (damping * T)[:, None]
     a0 = (kP * T * T)[:, None]
@@ -372,6 +370,17 @@ def _pade_newton(kP, damping, kR, T, q):
             for i in np.flatnonzero(unsure):
                 alpha[i] = QuasiPolynomial.pr(kP, kR[i], T[i], damping).spectral_abscissa()
     return alpha
+
+
+@functools.cache
+def _pade_unit(q):
+    """[q/q] Pade approximant N_q(mu) / D_q(mu) of e^{-mu} by `control.pade`, ascending
+    coefficients scaled so that D_q(0) = 1; computed once per order."""
+    import control      # deferred: python-control takes about a second to import
+
+    num, den = control.pade(1.0, q)
+    num, den = np.asarray(num, dtype=float)[::-1], np.asarray(den, dtype=float)[::-1]
+    return num / den[0], den / den[0]
 
 
 def _newton_pr(z, kP, d, kR, T, iters=30):

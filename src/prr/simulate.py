@@ -208,10 +208,8 @@ def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps
 
 
 def _initial(name, value, batch):
-    v = np.asarray(value, dtype=float)
+    v = validate.joint_array(name, value)
     if v.shape == (2,) or batch is not None and v.shape == (batch, 2):
-        if not np.all(np.isfinite(v)):
-            raise ValueError(f"{name} must be finite, got {v!r}")
         if v.ndim == 1:
             return (float(v[0]), float(v[1])) if batch is None else (np.full(batch, v[0]), np.full(batch, v[1]))
         return v[:, 0].copy(), v[:, 1].copy()
@@ -506,7 +504,7 @@ def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None,
         return np.array([dq1, dq2, a1, a2])
 
     q0 = np.asarray(reference.at(0.0)[:2] if q0 is None else q0, dtype=float)
-    x0 = np.concatenate([_as_pair("q0", q0), _as_pair("dq0", dq0)])
+    x0 = np.array(validate.joint_pair("q0", q0) + validate.joint_pair("dq0", dq0))
     sol = solve_dde(f, lambda t: x0, [T1, T2], t_end, rtol=rtol, atol=atol)
     K = int(math.floor(t_end / Ts + 1e-9))
     t = np.arange(K + 1) * Ts
@@ -520,10 +518,3 @@ def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None,
                 "plant": plant, "model": model, "reference": reference, "t_end": t_end,
                 "rtol": rtol, "atol": atol, "sample_time": Ts}
     return _result(t, data, plant, reference, settings)
-
-
-def _as_pair(name, value):
-    v = np.asarray(value, dtype=float)
-    if v.shape != (2,) or not np.all(np.isfinite(v)):
-        raise ValueError(f"{name} must be 2 finite numbers, got {value!r}")
-    return v

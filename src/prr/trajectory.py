@@ -33,6 +33,7 @@ References
 Section V and eq (27) of "Proportional Retarded Control of Robot Manipulators".
 """
 from dataclasses import dataclass
+import functools
 import math
 
 import numpy as np
@@ -355,9 +356,10 @@ class SampledReference:
         self.t = np.arange(n + 1) * self.sample_time
         q, dq, ddq = reference.joint(self.t)
         self.q, self.dq, self.ddq = q, dq, ddq
-        self._rows = None           # tuples of floats for `at`, built on the first read
 
-    def _table(self):
+    @functools.cached_property
+    def rows(self):
+        """The table as tuples of six floats, one per sample: what `at` reads."""
         q, dq, ddq = self.q, self.dq, self.ddq
         return list(zip(*(a.tolist() for a in (q[:, 0], q[:, 1], dq[:, 0], dq[:, 1],
                                               ddq[:, 0], ddq[:, 1]))))
@@ -365,7 +367,7 @@ class SampledReference:
     def __getstate__(self):
         # The rows pickle ten times slower than the arrays they come from; a copy in
         # another process builds its own on its first read.
-        return self.__dict__ | {"_rows": None}
+        return {k: v for k, v in self.__dict__.items() if k != "rows"}
 
     def joint(self, t):
         """Exact reference (delegated), as `PaperTrajectory.joint`."""
@@ -373,9 +375,8 @@ class SampledReference:
 
     def at(self, t):
         """Six floats (q1, q2, dq1, dq2, ddq1, ddq2) at time t."""
-        if self._rows is None:
-            self._rows = self._table()
+        rows = self.rows
         k = round(t / self.sample_time)
-        if 0 <= k < len(self._rows) and abs(t - k * self.sample_time) <= 1e-9 * self.sample_time:
-            return self._rows[k]
+        if 0 <= k < len(rows) and abs(t - k * self.sample_time) <= 1e-9 * self.sample_time:
+            return rows[k]
         return self.reference.at(t)

@@ -14,7 +14,8 @@ import math
 
 import numpy as np
 
-__all__ = ["finite", "real", "positive", "nonnegative", "check", "broadcast_joints", "show"]
+__all__ = ["finite", "real", "positive", "nonnegative", "check", "joint_array", "joint_pair",
+           "broadcast_joints", "show"]
 
 
 def finite(name, value):
@@ -57,6 +58,35 @@ def nonnegative(name, value):
     """`value` as by `real`, and >= 0."""
     array = real(name, value)
     return check(name, array, array >= 0, ">= 0")
+
+
+def joint_array(name, value):
+    """`value` as a finite float array whose last axis holds one entry per joint (2).
+
+    Examples
+    --------
+    >>> joint_array("q", [[0, 1], [2, 3]]).shape
+    (2, 2)
+    """
+    array = finite(name, value)
+    if array.ndim == 0 or array.shape[-1] != 2:
+        raise ValueError(f"{name} must have a last axis of length 2 (one entry per joint), "
+                         f"got shape {array.shape}")
+    return array
+
+
+def joint_pair(name, value, rule=real):
+    """`value` as two floats (joint 1, joint 2), each checked by `rule` (e.g. `positive`).
+
+    Examples
+    --------
+    >>> joint_pair("tau_max", (4.412, 0.294), positive)
+    (4.412, 0.294)
+    """
+    v = rule(name, value)
+    if v.shape != (2,):
+        raise ValueError(f"{name} must hold 2 entries (joint 1, joint 2), got {show(v)}")
+    return float(v[0]), float(v[1])
 
 
 def broadcast_joints(**arrays):
