@@ -75,7 +75,7 @@ def main():
         print(f"paper scenario {c.name}, 25 s: {dt:.3f} s wall (target <= {SINGLE_TARGET} s; "
               f"per-step Python loop baseline {baseline:.1f} s) {'OK' if ok[-1] else 'MISSED'}")
     controllers = [PRG(tuning.pr_gains([50, 45], 0.7, kappa)) for kappa in np.linspace(50, 400, RUNS)]
-    dt = wall(lambda: simulate_batch(controllers, t_end=25.0), repeat=1) / RUNS
+    dt = wall(lambda: simulate_batch(controllers, t_end=25.0, vectorize=True), repeat=1) / RUNS
     target = single["PR+G"] / 2
     ok.append(dt <= target)
     print(f"simulate_batch, {RUNS} PR+G runs of 25 s: {dt:.3f} s per run (target <= {target:.3f} s, "

@@ -113,7 +113,7 @@ def test_figures_writes_figures_3_to_18(tmp_path):
     (["simulate", "--controller", "pd", "--duration", "-1"], "prr simulate: error: duration must be > 0"),
     (["simulate", "--controller", "pd", "--duration", "0.0005"], "prr simulate: error: duration must be a whole number"),
     (["figures"], "prr figures: error: the following arguments are required: --out"),
-    (["figures", "--out", "/proc/prr-figs"], "prr figures: error: cannot create --out"),
+    (["figures", "--out", "/proc/prr-figs"], "prr figures: error: cannot write into --out"),
 ])
 def test_bench_commands_bad_input_exits_2_with_one_line(args, message):
     result = run(*args)

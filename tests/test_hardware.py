@@ -134,7 +134,7 @@ def test_sampled_decay_rate_tends_to_the_continuous_one():
     (lambda: EncoderReading(noise=-1.0), "noise must be >= 0"),
     (lambda: EncoderReading(seed=1.5), "seed must be an integer"),
     (lambda: Actuator((1.0, -1.0)), "tau_max must be > 0"),
-    (lambda: Actuator(delay=2), "computation delay must be 0 or 1"),
+    (lambda: Actuator(delay=2), r"computation delay must be an integer in \[0, 1\]"),
     (lambda: Friction(viscous=(0.1,)), "viscous must hold 2 entries"),
     (lambda: Friction(coulomb=(-1.0, 0.0)), "coulomb must be >= 0"),
     (lambda: Bench(saturation=(0.0, 1.0)), "saturation must be > 0"),

@@ -172,7 +172,7 @@ def test_small_batches_run_one_by_one_with_the_same_results():
     controllers = [PDG(omega_c=w) for w in (300.0, 100.0, None)]
     q0 = np.array([[0.0, 0.0], [0.01, 0.0], [0.0, -0.01]])
     plants = [ARM, TwoLinkArm(D=(0.02, 0.0)), ARM]
-    auto = simulate_batch(controllers, t_end=3.0, q0=q0, plant=plants)      # 3 < VECTORIZE_MIN
+    auto = simulate_batch(controllers, t_end=3.0, q0=q0, plant=plants)      # one by one
     vec = simulate_batch(controllers, t_end=3.0, q0=q0, plant=plants, vectorize=True)
     for a, v, c, q, p in zip(auto, vec, controllers, q0, plants):
         assert np.array_equal(a.q, simulate(c, t_end=3.0, q0=q, plant=p).q)

@@ -124,7 +124,7 @@ def _simulate(args):
                            "encoder_counts_per_rev": encoder.counts_per_rev,
                            "torque_limits": None if args.no_saturation else list(params.ACTUATORS.tau_max),
                            "duration": duration,
-                           "high_frequency": metrics.HIGH_FREQUENCY, **summary})
+                           "high_frequency": metrics.HIGH_FREQUENCY, **summary}, allow_nan=False)
     units = {"isi": ("ISI (40) at the end", "rad^2 s", "{:.4g}"), "peak_error": ("peak |e|", "mrad", "{:.3f}"),
              "tau_rms": ("torque RMS", "N m", "{:.4f}"),
              "power_above": (f"torque power > {metrics.HIGH_FREQUENCY:g} Hz", "N^2 m^2", "{:.4g}"),
@@ -139,14 +139,24 @@ def _simulate(args):
         ["measure", "unit", "joint 1", "joint 2"], rows)
 
 
+SPECTRUM_SAMPLES = 1024
+"""Samples of one Welch segment in Figures 15-16 (`prr.metrics.spectrum`'s default)."""
+
+
 def _figures(args):
     duration = _duration(args.duration)
+    shortest = SPECTRUM_SAMPLES * params.SAMPLE_TIME
+    if duration < shortest:
+        raise ValueError(f"duration must be >= {shortest:g} s: the spectra of Figures 15-16 need "
+                         f"{SPECTRUM_SAMPLES} samples, got {args.duration!r}")
     try:
         os.makedirs(args.out, exist_ok=True)
+        plots.writable(args.out)                  # fail now, not after minutes of computing
     except OSError as error:
-        raise ValueError(f"cannot create --out {args.out!r}: {error.strerror}") from None
+        raise ValueError(f"cannot write into --out {args.out!r}: {error.strerror}") from None
     g = tuning.paper_pr_gains()
     zoom = (11.0, 11.5) if duration >= 11.5 else (duration / 2, min(duration, duration / 2 + 0.5))
+
     @functools.cache
     def ideal():
         return simulate(PDG(), duration), simulate(PRG(), duration)
@@ -173,13 +183,16 @@ def _figures(args):
         15: lambda: plots.torque_spectra(bench(), 1), 16: lambda: plots.torque_spectra(bench(), 2),
         17: lambda: plots.isi_curves(bench(), 1), 18: lambda: plots.isi_curves(bench(), 2),
     }
-    written = []
+    # Every figure is made before the first is written; each file is written whole or
+    # not at all, so neither an error nor Ctrl-C leaves a truncated PNG.
+    made = {}
     with progressbar.bar(len(makers), "figures") as bar:
         for number, make in makers.items():
-            name = f"fig{number:02d}.png"
-            make().savefig(os.path.join(args.out, name))
-            written.append(name)
+            made[f"fig{number:02d}.png"] = plots.png(make())
             bar.update(1)
+    for name, data in made.items():
+        plots.write_atomically(os.path.join(args.out, name), data)
+    written = list(made)
     return f"wrote {len(written)} figures to {args.out}: {', '.join(written)}"
 
 
@@ -187,22 +200,36 @@ def _tune(args):
     g = tuning.pr_gains(args.nu, args.delta, args.kappa)
     columns = {k: np.atleast_1d(getattr(g, k)).tolist() for k in ("kP", "kR", "T", "sigma")}
     if args.json:
-        return json.dumps(columns)
+        return json.dumps(columns, allow_nan=False)
     rows = [[i + 1, f"{kP:.6g}", f"{kR:.3f}", f"{T:.5f}", f"{sigma:.3f}"]
             for i, (kP, kR, T, sigma) in enumerate(zip(*columns.values()))]
     return format_table(["joint", "kP [1/s^2]", "kR [1/s^2]", "T [s]", "sigma* [1/s]"], rows)
 
 
 def main(argv=None):
-    """Run the command line with `argv` (default: sys.argv[1:]); return the exit status."""
+    """Run the command line with `argv` (default: sys.argv[1:]); return the exit status.
+
+    Exit status 0 on success, 2 on bad input or an output that cannot be written (one
+    line on stderr, no traceback), 130 when interrupted by Ctrl-C (no file half written).
+    """
     parser = _parser()
+    args = None
     try:
         args = parser.parse_args(argv)
         print(args.run(args))
     except _UsageError as error:
         print(error, file=sys.stderr)
         return 2
-    except ValueError as error:
-        print(f"prr {args.command}: error: {error}", file=sys.stderr)
+    except (ValueError, OSError) as error:
+        print(f"prr {args.command}: error: {_one_line(error)}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"prr {getattr(args, 'command', '')}: interrupted".replace("prr : ", "prr: "), file=sys.stderr)
+        return 130
     return 0
+
+
+def _one_line(error):
+    if isinstance(error, OSError) and error.strerror:
+        return f"{error.strerror}: {error.filename}" if error.filename else error.strerror
+    return str(error).splitlines()[0] if str(error) else type(error).__name__

@@ -45,8 +45,13 @@ from . import params, tuning, validate
 from .arm import TwoLinkArm, inverse_dynamics, kernel_math
 from .trajectory import PaperTrajectory
 
-__all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients"]
+__all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients",
+           "MAX_DELAY_SAMPLES"]
 
+
+
+MAX_DELAY_SAMPLES = 1_000_000
+"""Most samples a delay line holds (T / Ts): a delay of 1000 s at 1 ms."""
 
 
 @functools.lru_cache(maxsize=8)
@@ -116,6 +121,8 @@ class DelayLine:
         else:
             n = np.floor(ratio + 1e-9)
             a = np.clip(ratio - n, 0.0, None)
+        validate.limit("delay", float(np.max(ratio)) + 2, MAX_DELAY_SAMPLES, "samples of history",
+                       "prr.control.MAX_DELAY_SAMPLES")
         self.delay, self.sample_time, self.mode = T, Ts, mode
         # One delay for every run: rows of the history are read whole (no fancy indexing);
         # the list-based code below then works on arrays as well as on floats.

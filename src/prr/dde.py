@@ -19,7 +19,11 @@ from scipy.integrate import solve_ivp
 
 from . import validate
 
-__all__ = ["DDESolution", "solve_dde"]
+__all__ = ["DDESolution", "solve_dde", "MAX_INTERVALS"]
+
+MAX_INTERVALS = 100_000
+"""Most intervals (t_end / the shortest delay) the method of steps integrates one after
+another; more is refused before starting."""
 
 
 @dataclass(frozen=True)
@@ -41,8 +45,11 @@ class DDESolution:
 
     def __call__(self, t):
         """State at times `t` (scalar or array, t <= 0 gives the history), shape (..., n)."""
-        t = np.asarray(t, dtype=float)
+        t = validate.finite("t", t)
         flat = t.ravel()
+        if flat.size and flat.max() > self.t[-1] * (1 + 1e-12):
+            raise ValueError(f"t must be <= {self.t[-1]:g}, the end of the solution, got "
+                             f"{flat.max():g} (a solution is not extrapolated)")
         out = np.empty((flat.size, self.x.shape[1]))
         past = flat <= 0
         for i in np.flatnonzero(past):
@@ -104,6 +111,8 @@ def solve_dde(f, history, delays, t_end, rtol=1e-9, atol=1e-12, max_step=np.inf)
     delays = np.atleast_1d(validate.positive("delays", delays))
     t_end = float(validate.positive("t_end", t_end))
     step = float(delays.min())
+    validate.limit("delays", t_end / step, MAX_INTERVALS, "intervals of the method of steps",
+                   "prr.dde.MAX_INTERVALS")
     x0 = np.atleast_1d(np.asarray(history(0.0), dtype=float))
     pieces, ts, xs = [], [np.array([0.0])], [x0[None, :]]
 

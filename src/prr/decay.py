@@ -29,7 +29,11 @@ from scipy.signal import find_peaks
 from . import params, tuning, validate
 from .quasipoly import QuasiPolynomial
 
-__all__ = ["DelayRounding", "delay_rounding", "achieved_decay_rate", "sampled_decay_rate",
+MAX_SAMPLED_ORDER = 1500
+"""Most states (T / Ts + 3) of the sampled loop whose eigenvalues `sampled_decay_rate`
+computes: a few seconds here; the cost grows as the cube."""
+
+__all__ = ["MAX_SAMPLED_ORDER", "DelayRounding", "delay_rounding", "achieved_decay_rate", "sampled_decay_rate",
            "peak_decay_rate", "envelope_decay_rate"]
 
 
@@ -163,11 +167,11 @@ def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,
     T = float(validate.nonnegative("T", T))
     c = float(validate.nonnegative("damping", damping))
     Ts = float(validate.positive("sample_time", sample_time))
-    if delay_mode not in ("round", "linear"):
-        raise ValueError(f"delay_mode must be 'round' or 'linear', got {delay_mode!r}")
-    if computation_delay not in (0, 1):
-        raise ValueError(f"computation_delay must be 0 or 1, got {computation_delay!r}")
+    validate.choice("delay_mode", delay_mode, ("round", "linear"))
+    computation_delay = validate.integer("computation_delay", computation_delay, low=0, high=1)
     ratio = T / Ts
+    validate.limit("T / sample_time", ratio + 3, MAX_SAMPLED_ORDER, "states of the sampled loop",
+                   "prr.decay.MAX_SAMPLED_ORDER (its eigenvalues cost the cube)")
     if delay_mode == "round":
         n, a = int(math.floor(ratio + 0.5)), 0.0
     else:

@@ -13,7 +13,10 @@ import numpy as np
 from . import validate
 from .dde import solve_dde
 
-__all__ = ["response"]
+__all__ = ["response", "MAX_SAMPLES"]
+
+MAX_SAMPLES = 1_000_000
+"""Most output samples `response` returns."""
 
 
 def response(kP, kR, T, damping=0.0, e0=1.0, t_end=0.3, samples=601):
@@ -58,8 +61,7 @@ def response(kP, kR, T, damping=0.0, e0=1.0, t_end=0.3, samples=601):
     damping = float(validate.nonnegative("damping", damping))
     e0 = float(validate.real("e0", e0))
     t_end = float(validate.positive("t_end", t_end))
-    if not (isinstance(samples, (int, np.integer)) and samples >= 2):
-        raise ValueError(f"samples must be an integer >= 2, got {samples!r}")
+    samples = validate.integer("samples", samples, low=2, high=MAX_SAMPLES)
 
     def f(t, x, xd):
         e, de = x

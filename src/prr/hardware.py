@@ -94,9 +94,12 @@ class EncoderReading:
     noise : float
         Standard deviation of the Gaussian noise added to each angle, rad, >= 0.
     seed : int
-        Seed of the numpy Generator; `reset` (called by `simulate` before each run)
-        restarts the sequence, so two runs see the same noise. In a vectorized batch
-        (`prr.simulate.simulate_batch` with arrays) each run draws its own noise.
+        Seed of the numpy Generator, >= 0. The seed policy: a run's noise is a function
+        of the seed alone. `reset` (called by `simulate` before each run) restarts the
+        sequence, so every run on this reading sees the same noise, whichever batch it
+        is in, vectorized or not, and however many workers share the batch (common
+        random numbers: PD+G and PR+G meet the same noise). Statistics over noise come
+        from readings with different seeds.
 
     Examples
     --------
@@ -111,9 +114,7 @@ class EncoderReading:
             raise ValueError(f"encoder must be a prr.params.Encoder or None, got {encoder!r}")
         self.encoder = encoder
         self.noise = float(validate.nonnegative("noise", noise))
-        if not isinstance(seed, (int, np.integer)):
-            raise ValueError(f"seed must be an integer, got {seed!r}")
-        self.seed = int(seed)
+        self.seed = validate.integer("seed", seed, low=0)
         self._r = None if encoder is None else encoder.resolution
         self.reset()
 
@@ -122,23 +123,16 @@ class EncoderReading:
         self._rng = np.random.default_rng(self.seed)
         self._block, self._i = None, _NOISE_BLOCK
 
-    def _draw(self, shape):
-        if shape:                                   # a vectorized batch
-            return self.noise * self._rng.standard_normal((2,) + shape)
-        self._block = (self.noise * self._rng.standard_normal((_NOISE_BLOCK, 2))).tolist()
-        return None
-
     def __call__(self, t, q1, q2):
         scalar = type(q1) is float or np.ndim(q1) == 0
         if self.noise:
-            if scalar:                              # the hot path: one run, plain floats
-                if self._i >= _NOISE_BLOCK:
-                    self._draw(())
-                    self._i = 0
-                n1, n2 = self._block[self._i]
-                self._i += 1
-            else:
-                n1, n2 = self._draw(np.shape(q1))
+            # One stream for single runs and batches alike: a vectorized batch adds the
+            # same sample to every run, so run i equals its single run bit for bit.
+            if self._i >= _NOISE_BLOCK:
+                self._block = (self.noise * self._rng.standard_normal((_NOISE_BLOCK, 2))).tolist()
+                self._i = 0
+            n1, n2 = self._block[self._i]
+            self._i += 1
             q1, q2 = q1 + n1, q2 + n2
         if self.encoder is None:
             return q1, q2
@@ -168,9 +162,7 @@ class Actuator:
 
     def __init__(self, tau_max=params.ACTUATORS.tau_max, delay=0):
         self.tau_max = None if tau_max is None else validate.joint_pair("tau_max", tau_max, validate.positive)
-        if delay not in (0, 1):
-            raise ValueError(f"computation delay must be 0 or 1 samples, got {delay!r}")
-        self.delay = int(delay)
+        self.delay = validate.integer("computation delay", delay, low=0, high=1)
         self.reset()
 
     def reset(self):
@@ -304,6 +296,7 @@ class Bench:
     def __post_init__(self):
         if self.saturation is not None:
             object.__setattr__(self, "saturation", validate.joint_pair("saturation", self.saturation, validate.positive))
+        validate.flag("round_delays", self.round_delays)
         # Build the seams once to check every other setting.
         EncoderReading(self.encoder, self.noise, self.seed)
         Actuator(self.saturation, self.computation_delay)

@@ -115,9 +115,7 @@ def spectrum(x, sample_time, segment=1024):
     Ts = float(validate.positive("sample_time", sample_time))
     if x.ndim not in (1, 2) or not np.all(np.isfinite(x)):
         raise ValueError(f"x must be a finite array of shape (n,) or (n, joints), got shape {x.shape}")
-    if not (isinstance(segment, (int, np.integer)) and 8 <= segment <= x.shape[0]):
-        raise ValueError(f"segment must be an integer from 8 to the signal length {x.shape[0]}, "
-                         f"got {segment!r}")
+    segment = validate.integer("segment", segment, low=8, high=x.shape[0])
     return signal.welch(x, fs=1.0 / Ts, window="hann", nperseg=int(segment), detrend="constant",
                         scaling="density", axis=0)
 
@@ -126,6 +124,8 @@ def _band(f, psd, f_min, f_max):
     f, psd = np.asarray(f, dtype=float), np.asarray(psd, dtype=float)
     if f.ndim != 1 or f.size < 2 or psd.shape[0] != f.size:
         raise ValueError(f"f must be 1-D and psd must have one row per frequency, got {f.shape}, {psd.shape}")
+    if np.any(np.diff(f) <= 0) or not np.all(np.isfinite(f)):
+        raise ValueError("f must be finite and increasing")
     f_min = float(validate.nonnegative("f_min", f_min))
     f_max = f[-1] if f_max is None else float(validate.positive("f_max", f_max))
     keep = (f >= f_min) & (f <= f_max)
@@ -197,6 +197,8 @@ def saturation_fraction(tau, limits, rtol=1e-9):
     if tau.ndim != 2 or tau.shape[1] != lim.size or not np.all(np.isfinite(tau)):
         raise ValueError(f"tau must be finite of shape (n, {lim.size}), got {tau.shape}")
     rtol = float(validate.nonnegative("rtol", rtol))
+    if tau.shape[0] == 0:
+        raise ValueError("tau must hold at least one sample")
     return np.mean(np.abs(tau) >= lim * (1 - rtol), axis=0)
 
 

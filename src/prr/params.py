@@ -28,6 +28,8 @@ Examples
 from dataclasses import dataclass
 import math
 
+from . import validate
+
 __all__ = [
     "ArmParameters",
     "Actuators",
@@ -115,10 +117,8 @@ class Encoder:
     decoding: int = 4
 
     def __post_init__(self):
-        if not (isinstance(self.ppr, int) and self.ppr > 0):
-            raise ValueError(f"ppr must be a positive integer, got {self.ppr!r}")
-        if self.decoding not in (1, 2, 4):
-            raise ValueError(f"decoding must be 1, 2 or 4, got {self.decoding!r}")
+        object.__setattr__(self, "ppr", validate.integer("ppr", self.ppr, low=1))
+        validate.choice("decoding", self.decoding, (1, 2, 4))
 
     @property
     def counts_per_rev(self):

@@ -5,6 +5,8 @@ Chapters decide how to show a figure; styling lives here, in `STYLE`, applied by
 """
 import functools
 import io
+import os
+import tempfile
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 import matplotlib.pyplot as plt
@@ -14,7 +16,7 @@ from PIL import Image
 
 from . import metrics
 
-__all__ = ["STYLE", "COLORS", "styled", "figure", "decay_envelope", "loop_responses",
+__all__ = ["STYLE", "COLORS", "styled", "figure", "png", "write_atomically", "writable", "decay_envelope", "loop_responses",
            "workspace", "reference_trajectory", "joint_tracking", "tracking_errors",
            "cartesian_path", "sampled_vs_continuous", "energy_drift"]
 
@@ -53,6 +55,62 @@ def figure(nrows=1, ncols=1, width=6.4, height=3.6, **kwargs):
     """
     fig = BookFigure(figsize=(width, height), layout="constrained")
     return fig, fig.subplots(nrows, ncols, **kwargs)
+
+
+def png(fig, dpi=None):
+    """The figure as PNG bytes.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        A figure of this module.
+    dpi : float, optional
+        Resolution; the style's by default.
+
+    Returns
+    -------
+    bytes
+    """
+    out = io.BytesIO()
+    fig.savefig(out, format="png", dpi=dpi)
+    return out.getvalue()
+
+
+def write_atomically(path, data):
+    """Write `data` to `path` whole or not at all: a temporary file beside it, renamed.
+
+    An error or an interrupt while writing leaves the old file (or none), never a part.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write.
+    data : bytes
+        Its content.
+    """
+    path = os.fspath(path)
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=os.path.dirname(os.path.abspath(path)))
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def writable(directory):
+    """Raise OSError now if files cannot be created in `directory`.
+
+    Parameters
+    ----------
+    directory : str or os.PathLike
+        An existing folder.
+    """
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=os.fspath(directory))
+    os.close(fd)
+    os.unlink(tmp)
 
 
 class BookFigure(Figure):

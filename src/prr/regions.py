@@ -49,12 +49,20 @@ from . import progressbar, tuning, validate
 from .quasipoly import QuasiPolynomial
 
 __all__ = ["Optimum", "Boundaries", "Dominance", "Picture", "SIGMA_FRACTIONS", "U_MAX", "V_MAX",
+           "MAX_BOUNDARY_POINTS", "MAX_MAP_POINTS",
            "optimum", "boundaries", "active_boundaries", "boundary_check", "window", "picture",
            "spectral_abscissa_map", "sigma_stable", "pr_spectral_abscissa", "dominance",
            "dominance_sweep", "root_paths", "pade_roots"]
 
 SIGMA_FRACTIONS = (0.3, 0.5, 0.7, 0.85, 0.95, 0.99)
 """The sigmas drawn in Figures 3 and 4, as fractions of sigma*."""
+
+MAX_BOUNDARY_POINTS = 5_000_000
+"""Most points `boundaries` computes (about 1 s per million); more is refused."""
+
+MAX_MAP_POINTS = 1_000_000
+"""Most grid points `spectral_abscissa_map` computes (about 75 us each here, so the
+limit is a minute or two); more is refused."""
 
 U_MAX, V_MAX = 2.75, 2.3
 """The window of the pictures in units of the optimum: kR / kR* <= U_MAX, T / T* <= V_MAX."""
@@ -177,12 +185,17 @@ def boundaries(kP, damping, sigma, kR_max, T_max, n=400):
     sigma = float(validate.nonnegative("sigma", sigma))
     kR_max = float(validate.positive("kR_max", kR_max))
     T_max = float(validate.positive("T_max", T_max))
-    if not (isinstance(n, (int, np.integer)) and n >= 10):
-        raise ValueError(f"n must be an integer >= 10, got {n!r}")
-    T = np.linspace(0.0, T_max, n)
-    kR = (sigma * sigma - d * sigma + kP) * np.exp(-sigma * T)
-    real = _clip(kR, T, kR_max, T_max)
+    n = validate.integer("n", n, low=10)
     F0 = sigma * sigma - d * sigma + kP
+    # Branches up to omega = w_hi, where |F| reaches kR_max e^{sigma T_max}; their count
+    # T_max w_hi / 2 pi sets the work, estimated in logarithms so that it cannot overflow.
+    log_w = 0.5 * (math.log(kR_max) + sigma * T_max)
+    branches = T_max * math.exp(min(log_w, 700.0)) / (2 * math.pi)
+    validate.limit("kR_max, sigma, T_max", branches * n, MAX_BOUNDARY_POINTS,
+                   "boundary points (complex-crossing branches x n)", "prr.regions.MAX_BOUNDARY_POINTS")
+    T = np.linspace(0.0, T_max, n)
+    kR = F0 * np.exp(-sigma * T)
+    real = _clip(kR, T, kR_max, T_max)
     w_hi = math.sqrt(kR_max * math.exp(sigma * T_max) + abs(F0)) + abs(d - 2 * sigma) + 1.0
     w = w_hi * np.linspace(1e-3, 1.0, n) ** 2     # dense near omega = 0, where T_k changes fastest
     F = (F0 - w * w) + 1j * w * (d - 2 * sigma)
@@ -243,8 +256,10 @@ def spectral_abscissa_map(kP, damping, kR, T, order=8, progress=False, check=0):
     kP, d = _check_loop(kP, damping, need_triple=False)
     kR = validate.real("kR", kR).reshape(-1)
     T = validate.nonnegative("T", T).reshape(-1)
-    if not (isinstance(order, (int, np.integer)) and 2 <= order <= 16):
-        raise ValueError(f"order must be an integer in [2, 16], got {order!r}")
+    order = validate.integer("order", order, low=2, high=16)
+    check = validate.integer("check", check, low=0)
+    validate.limit("kR, T", kR.size * T.size + 100 * check, MAX_MAP_POINTS, "grid points",
+                   "prr.regions.MAX_MAP_POINTS")
     out = np.empty((T.size, kR.size))
     rows = max(1, min(T.size, 20000 // max(kR.size, 1)))
     with progressbar.bar(T.size, "spectral abscissa", progress) as bar:
@@ -253,8 +268,6 @@ def spectral_abscissa_map(kP, damping, kR, T, order=8, progress=False, check=0):
             KR, TT = np.meshgrid(kR, T[sl])
             out[sl] = pr_spectral_abscissa(kP, d, KR.ravel(), TT.ravel(), order).reshape(KR.shape)
             bar.update(KR.shape[0])
-    if not (isinstance(check, (int, np.integer)) and check >= 0):
-        raise ValueError(f"check must be an integer >= 0, got {check!r}")
     rng = np.random.default_rng(12345)
     for flat in rng.choice(out.size, size=min(int(check), out.size), replace=False):
         i, j = np.unravel_index(flat, out.shape)
@@ -546,8 +559,7 @@ def pade_roots(kP, damping, kR, T, order):
     kP, d = _check_loop(kP, damping, need_triple=False)
     kR = float(validate.real("kR", kR))
     T = float(validate.positive("T", T))
-    if not (isinstance(order, (int, np.integer)) and 1 <= order <= 10):
-        raise ValueError(f"order must be an integer in [1, 10], got {order!r}")
+    order = validate.integer("order", order, low=1, high=10)
     num, den = control.pade(T, int(order))
     char = np.polysub(np.polymul([1.0, d, kP], den), kR * np.asarray(num, dtype=float))
     r = np.roots(char)
@@ -664,8 +676,7 @@ def boundary_check(kP, damping, sigma, kR_max, T_max, points=40, step=0.002):
     True
     """
     opt = optimum(kP, damping)
-    if not (isinstance(points, (int, np.integer)) and points >= 1):
-        raise ValueError(f"points must be an integer >= 1, got {points!r}")
+    points = validate.integer("points", points, low=1)
     step = float(validate.positive("step", step))
     if step > 0.2:
         raise ValueError(f"step must be in (0, 0.2], got {step}")
@@ -802,8 +813,7 @@ def picture(kP, damping, fractions=SIGMA_FRACTIONS, n=400, active=True, grid=0, 
         raise ValueError(f"fractions must lie in (0, 1), got {fractions.tolist()}")
     curves = [boundaries(kP, damping, f * opt.sigma, kR_max, T_max, n=n) for f in fractions]
     marked = [active_boundaries(kP, damping, b) for b in curves] if active else None
-    if not (isinstance(grid, (int, np.integer)) and grid >= 0):
-        raise ValueError(f"grid must be an integer >= 0, got {grid!r}")
+    grid = validate.integer("grid", grid, low=0)
     kR = T = alpha = None
     if grid:
         kR, T = np.linspace(0, kR_max, grid), np.linspace(0, T_max, grid)

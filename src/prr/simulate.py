@@ -38,7 +38,8 @@ from .control import Controller
 from .dde import solve_dde
 from .trajectory import PaperTrajectory
 
-__all__ = ["SimulationResult", "DivergenceError", "simulate", "simulate_batch", "simulate_dde"]
+__all__ = ["SimulationResult", "DivergenceError", "simulate", "simulate_batch", "simulate_dde",
+           "MAX_STEPS", "MAX_BYTES"]
 
 Q_MAX = 100.0
 """Default bound on |q| in rad beyond which a run counts as diverged."""
@@ -136,10 +137,12 @@ def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps
     batch = controller.batch
     Ts = controller.sample_time
     t_end = float(validate.positive("t_end", t_end))
-    if not (isinstance(substeps, int) and substeps >= 1):
-        raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
+    substeps = validate.integer("substeps", substeps, low=1)
     q_max, dq_max = float(validate.positive("q_max", q_max)), float(validate.positive("dq_max", dq_max))
-    K = int(round(t_end / Ts))
+    K = round(t_end / Ts)
+    validate.limit("t_end", K * substeps, MAX_STEPS, "integration steps", "prr.simulate.MAX_STEPS")
+    validate.limit("t_end", (K + 1) * _record_bytes(batch), MAX_BYTES, "bytes of results",
+                   "prr.simulate.MAX_BYTES")
     if abs(K * Ts - t_end) > 1e-9 * t_end:
         raise ValueError(f"t_end must be a whole number of sample times ({Ts:g} s), got {t_end!r}")
     plants, k, D = _plant_constants(plant, batch)
@@ -205,6 +208,12 @@ def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps
     data = np.array(rec)            # (n, 10) or (n, 10, N)
     t = np.arange(K + 1) * Ts
     return t, data, plants
+
+
+def _record_bytes(batch):
+    """Bytes one recorded sample takes while a run is recorded: a tuple of 10 floats
+    (single run), or of 10 arrays of N (batch)."""
+    return 376 if batch is None else 136 + 10 * (112 + 8 * batch)
 
 
 def _initial(name, value, batch):
@@ -311,9 +320,12 @@ def simulate(controller, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measur
     return _result(t, data, plant_, controller.reference, settings)
 
 
-VECTORIZE_MIN = 12
-"""From this many runs on, `simulate_batch` vectorizes by default: numpy's overhead per
-operation makes a vectorized step cost about as much as 12 scalar ones here."""
+MAX_STEPS = 5_000_000
+"""Most integration steps (samples x substeps) one run may take: a 5000 s scenario, about
+a minute here. More is refused before starting; raise it on purpose if you mean it."""
+
+MAX_BYTES = 1 << 30
+"""Most memory the recorded results of one call may take (10 floats per sample and run)."""
 
 
 def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measure=None,
@@ -335,9 +347,11 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
     t_end, substeps, q_max, dq_max
         As in `simulate`.
     vectorize : bool, optional
-        True: one loop on numpy arrays of N runs. False: the N runs one after another
-        with `simulate` (needs a list of controllers). Default: vectorize from
-        `VECTORIZE_MIN` runs on, where it is faster.
+        False (the default for a list): the N runs one after another with `simulate`, so run i is
+        ``simulate(controllers[i], ...)`` bit for bit whatever the batch. True: one loop
+        on numpy arrays of N runs, faster from about a dozen runs on, equal to the single
+        runs to rounding (numpy's and math's sine differ in the last bit); the only way,
+        and the default, for a batch controller.
     workers : int
         Processes for runs that go one after another, >= 1: this one takes every
         `workers`-th run and a pool of ``workers - 1`` worker processes (kept for the
@@ -346,7 +360,8 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
     Returns
     -------
     list of SimulationResult
-        One per run, in order; run i equals ``simulate(controllers[i], ...)`` to rounding.
+        One per run, in order; run i equals ``simulate(controllers[i], ...)`` (bit for bit
+        unless vectorized).
 
     Raises
     ------
@@ -360,8 +375,7 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
     >>> [r.settings["omega_c"] for r in runs]
     [300.0, 100.0]
     """
-    if not (isinstance(workers, int) and workers >= 1):
-        raise ValueError(f"workers must be an integer >= 1, got {workers!r}")
+    workers = validate.integer("workers", workers, low=1)
     if isinstance(controllers, Controller):
         batch = controllers
         singles = None
@@ -369,7 +383,10 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
         singles = list(controllers)
         if not singles or not all(isinstance(c, Controller) for c in singles):
             raise ValueError("controllers must be a non-empty list of prr.control.Controller")
-        if vectorize is False or vectorize is None and len(singles) < VECTORIZE_MIN:
+        samples = round(float(validate.positive("t_end", t_end)) / singles[0].sample_time) + 1
+        validate.limit("controllers", len(singles) * samples * 80, MAX_BYTES, "bytes of results",
+                       "prr.simulate.MAX_BYTES")
+        if not vectorize:
             return _one_by_one(singles, t_end, plant, q0, dq0, measure, actuate, friction,
                                substeps, q_max, dq_max, workers)
         batch = type(singles[0]).stack(singles)
@@ -499,6 +516,8 @@ def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None,
 
     def f(t, x, xd):
         q1, q2, dq1, dq2 = x
+        if not (abs(q1) <= Q_MAX and abs(q2) <= Q_MAX and abs(dq1) <= DQ_MAX and abs(dq2) <= DQ_MAX):
+            _diverged(t, q1, q2, dq1, dq2, Q_MAX, DQ_MAX)       # as `simulate` stops a run
         tau1, tau2 = torque(t, q1, q2, *delayed_errors(t, xd))
         a1, a2 = accelerations(kp, D, q1, q2, dq1, dq2, tau1, tau2)
         return np.array([dq1, dq2, a1, a2])

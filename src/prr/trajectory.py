@@ -41,9 +41,12 @@ import numpy as np
 from . import validate
 from .arm import ARRAY, SCALAR, TwoLinkArm
 
-__all__ = ["CartesianPath", "PAPER_PATH", "PAPER_DURATION", "PaperTrajectory", "SampledReference",
+__all__ = ["MAX_TABLE_ROWS", "CartesianPath", "PAPER_PATH", "PAPER_DURATION", "PaperTrajectory", "SampledReference",
            "quintic"]
 
+
+MAX_TABLE_ROWS = 2_000_000
+"""Most rows a `SampledReference` tabulates (about 0.5 GB as Python floats)."""
 
 PAPER_DURATION = 25.0
 """Length in s of the paper's scenario (the plots of Section V end at 25 s)."""
@@ -352,7 +355,9 @@ class SampledReference:
         self.reference = reference
         self.sample_time = float(validate.positive("sample_time", sample_time))
         self.t_end = float(validate.positive("t_end", t_end))
-        n = int(round(self.t_end / self.sample_time))
+        n = round(self.t_end / self.sample_time)
+        validate.limit("sample_time", n + 1, MAX_TABLE_ROWS, "rows of the reference table",
+                       "prr.trajectory.MAX_TABLE_ROWS")
         self.t = np.arange(n + 1) * self.sample_time
         q, dq, ddq = reference.joint(self.t)
         self.q, self.dq, self.ddq = q, dq, ddq

@@ -98,16 +98,20 @@ def pr_gains(nu, delta, kappa):
     delta = validate.nonnegative("delta", delta)
     kappa = validate.real("kappa", kappa)
     nu, delta, kappa = validate.broadcast_joints(nu=nu, delta=delta, kappa=kappa)
-    bound = -(nu**2) * (1 - delta**2)
-    validate.check(
-        "kappa", kappa, kappa > bound,
-        f"> -nu^2 (1 - delta^2) = {validate.show(bound)} so that the triple root is real",
-    )
-    root = np.sqrt(nu**2 * (1 - delta**2) + kappa)
-    sigma = delta * nu + root                       # (22)
-    kP = nu**2 + kappa                              # (23)
-    T = 1 / root                                    # (24)
-    kR = 2 * (sigma - delta * nu) / T * np.exp(-sigma * T)  # (25)
+    with np.errstate(over="ignore", invalid="ignore"):   # overflow is refused below, by name
+        bound = -(nu**2) * (1 - delta**2)
+        _overflow("nu, delta", bound, "nu^2 (1 - delta^2)")
+        validate.check(
+            "kappa", kappa, kappa > bound,
+            f"> -nu^2 (1 - delta^2) = {validate.show(bound)} so that the triple root is real",
+        )
+        root = np.sqrt(nu**2 * (1 - delta**2) + kappa)
+        sigma = delta * nu + root                       # (22)
+        kP = nu**2 + kappa                              # (23)
+        T = 1 / root                                    # (24)
+        kR = 2 * (sigma - delta * nu) / T * np.exp(-sigma * T)  # (25)
+    for name, value in (("sigma*", sigma), ("kP", kP), ("kR", kR), ("2 delta nu", 2 * delta * nu)):
+        _overflow("nu, delta, kappa", value, name)
     validate.check(
         "kappa", kappa, kR > 0,
         "large enough that kR = 2 e^{-sigma* T} / T^2 of (25) is a positive double "
@@ -143,7 +147,11 @@ def pd_gains(omega0, zeta):
     omega0 = validate.positive("omega0", omega0)
     zeta = validate.positive("zeta", zeta)
     omega0, zeta = validate.broadcast_joints(omega0=omega0, zeta=zeta)
-    return PDGains(_unwrap(omega0**2), _unwrap(2 * zeta * omega0))
+    with np.errstate(over="ignore"):
+        kP, kD = omega0**2, 2 * zeta * omega0
+    _overflow("omega0", kP, "kP = omega0^2")
+    _overflow("omega0, zeta", kD, "kD = 2 zeta omega0")
+    return PDGains(_unwrap(kP), _unwrap(kD))
 
 
 def paper_pr_gains(design=params.PAPER_PR):
@@ -154,6 +162,12 @@ def paper_pr_gains(design=params.PAPER_PR):
 def paper_pd_gains(design=params.PAPER_PD):
     """PD+G gains of both joints for the design choices of Section V, eq (37)."""
     return pd_gains(design.omega0, design.zeta)
+
+
+def _overflow(names, value, what):
+    if not np.all(np.isfinite(value)):
+        raise ValueError(f"{names} too large: {what} = {validate.show(value)} is beyond double "
+                         "precision")
 
 
 def _unwrap(x):

@@ -14,21 +14,108 @@ import math
 
 import numpy as np
 
-__all__ = ["finite", "real", "positive", "nonnegative", "check", "joint_array", "joint_pair",
-           "broadcast_joints", "show"]
+__all__ = ["finite", "real", "positive", "nonnegative", "check", "integer", "flag", "choice",
+           "limit", "finite_result", "joint_array", "joint_pair", "broadcast_joints", "show"]
 
 
 def finite(name, value):
-    """`value` as a float array of any shape; finite, else ValueError."""
+    """`value` as a float array of any shape; finite, else ValueError.
+
+    Real numbers only: Python and numpy integers and floats of any width, and sequences
+    or arrays of them. A bool, a string, a complex number (even with a zero imaginary
+    part) or an object array is refused, not converted.
+    """
     if type(value) is float and math.isfinite(value):   # the common case, without numpy's checks
         return np.array(value)
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        raise ValueError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
     try:
-        array = np.asarray(value, dtype=float)
+        raw = np.asarray(value)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a real number or a sequence of them, got {value!r}") from None
+    if raw.dtype.kind not in "iuf":
+        what = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "strings"}.get(
+            raw.dtype.kind, "not real numbers")
+        raise ValueError(f"{name} must be a real number or a sequence of them, got {what}: {value!r}"[:300])
+    array = raw.astype(float, copy=False)
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must be finite, got {show(array)}")
     return array
+
+
+def integer(name, value, low=None, high=None):
+    """`value` as a Python int within [low, high] (either bound may be None).
+
+    Python and numpy integers are accepted, a bool or a float (even 3.0) is not.
+
+    Examples
+    --------
+    >>> integer("samples", np.int32(5), low=2)
+    5
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"{name} must be an integer, got {type(value).__name__} {value!r}"[:300])
+    v = int(value)
+    if (low is not None and v < low) or (high is not None and v > high):
+        span = (f"in [{low}, {high}]" if low is not None and high is not None
+                else f">= {low}" if low is not None else f"<= {high}")
+        raise ValueError(f"{name} must be an integer {span}, got {v}")
+    return v
+
+
+def flag(name, value):
+    """`value` as a bool: True or False (or a numpy bool) only, not 0, 1 or "no"."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}"[:300])
+    return bool(value)
+
+
+def choice(name, value, options):
+    """`value` if it is one of `options`, else ValueError listing them."""
+    if isinstance(value, (bool, np.bool_)) or value not in options:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, options))}, got {value!r}"[:300])
+    return value
+
+
+def limit(name, estimate, bound, what, constant):
+    """Refuse work beyond a documented limit before starting it.
+
+    Parameters
+    ----------
+    name : str
+        The argument that sets the size of the work.
+    estimate : float
+        The work or memory it would take, in the unit of `what`.
+    bound : float
+        The limit (a module constant a user may raise on purpose).
+    what : str
+        What is counted, e.g. "integration steps" or "bytes".
+    constant : str
+        The dotted name of the limit, e.g. "prr.simulate.MAX_STEPS".
+
+    Raises
+    ------
+    ValueError
+        If estimate > bound (or is not finite).
+
+    Examples
+    --------
+    >>> limit("t_end", 1e12, 1e8, "integration steps", "prr.simulate.MAX_STEPS")
+    Traceback (most recent call last):
+    ...
+    ValueError: t_end asks for about 1e+12 integration steps, more than the limit 1e+08 (prr.simulate.MAX_STEPS; raise it on purpose if you mean it)
+    """
+    if not (estimate <= bound):
+        raise ValueError(f"{name} asks for about {estimate:.3g} {what}, more than the limit {bound:.3g} "
+                         f"({constant}; raise it on purpose if you mean it)")
+
+
+def finite_result(name, value):
+    """`value` if every entry is finite, else ValueError: a result that overflowed."""
+    array = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} is not finite ({show(array)}): the inputs are too large for it")
+    return value
 
 
 def real(name, value):
