@@ -327,8 +327,13 @@ def pr_spectral_abscissa(kP, damping, kR, T, order=8):
     ndarray
         One spectral abscissa per point.
     """
-    kR = np.asarray(kR, dtype=float)
-    T = np.asarray(T, dtype=float)
+    kP, damping = _check_loop(kP, damping, need_triple=False)
+    kR = validate.real("kR", kR)
+    T = validate.nonnegative("T", T)
+    if kR.shape != T.shape:
+        raise ValueError(f"kR and T must have one shape, got {kR.shape} and {T.shape}")
+    order = validate.integer("order", order, low=2, high=16)
+    validate.limit("kR", kR.size, MAX_MAP_POINTS, "points", "prr.regions.MAX_MAP_POINTS")
     out = np.empty(kR.shape)
     zero = T == 0
     if zero.any():                       # a polynomial: s^2 + d s + kP - kR
@@ -587,8 +592,10 @@ def dominance_sweep(nu, delta, kappa, progress=False):
     >>> [r[3].dominant for r in rows]
     [True, True]
     """
-    combos = [(a, b, c) for a in np.atleast_1d(nu) for b in np.atleast_1d(delta)
-              for c in np.atleast_1d(kappa) if a**2 * (1 - b**2) + c > 0]
+    nu = validate.positive("nu", nu).reshape(-1)
+    delta = validate.nonnegative("delta", delta).reshape(-1)
+    kappa = validate.real("kappa", kappa).reshape(-1)
+    combos = [(a, b, c) for a in nu for b in delta for c in kappa if a**2 * (1 - b**2) + c > 0]
     out = []
     with progressbar.bar(len(combos), "dominance sweep", progress) as bar:
         for a, b, c in combos:

@@ -29,10 +29,12 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 import math
 import multiprocessing
+import os
+import signal
 
 import numpy as np
 
-from . import params, tuning, validate
+from . import params, progressbar, tuning, validate
 from .arm import TwoLinkArm, accelerations, inverse_dynamics, kernel_math
 from .control import Controller
 from .dde import solve_dde
@@ -375,7 +377,7 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
     >>> [r.settings["omega_c"] for r in runs]
     [300.0, 100.0]
     """
-    workers = validate.integer("workers", workers, low=1)
+    workers = validate.integer("workers", workers, low=1, high=MAX_WORKERS + 1)
     if isinstance(controllers, Controller):
         batch = controllers
         singles = None
@@ -428,7 +430,7 @@ def _one_by_one(controllers, t_end, plant, q0, dq0, measure, actuate, friction, 
     runs = [(c, t_end, p, a, b, measure, actuate, friction, substeps, q_max, dq_max)
             for c, p, a, b in zip(controllers, plants, per_run(q0), per_run(dq0))]
     # Queued first, so that the workers compute while this process takes its share.
-    remote = {i: _pool(workers - 1).submit(simulate, *args)
+    remote = {i: _pool().submit(simulate, *args)
               for i, args in enumerate(runs) if i % workers} if workers > 1 else {}
     results = []
     try:
@@ -443,18 +445,35 @@ def _one_by_one(controllers, t_end, plant, q0, dq0, measure, actuate, friction, 
     return results
 
 
-_POOL = {}
+MAX_WORKERS = max(1, (os.cpu_count() or 1) - 1)
+"""Worker processes of the one pool a process keeps (this process is the other worker)."""
+
+_POOL = []
 
 
-def _pool(processes):
-    """The session's pool of worker processes. Forkserver: each worker is forked from a
-    clean single-threaded server with prr imported, which is safe inside a Jupyter kernel
-    (forking a kernel's threads is not) and costs no import per run."""
-    if processes not in _POOL:
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(["prr.simulate"])
-        _POOL[processes] = ProcessPoolExecutor(processes, mp_context=context)
-    return _POOL[processes]
+def _pool():
+    """This process's pool of worker processes, started on first use, shared by every
+    call and bounded by `MAX_WORKERS`.
+
+    In a Jupyter kernel the workers come from a forkserver, a clean single-threaded
+    process with prr imported (forking a kernel's threads is not safe). Elsewhere they
+    are forked: a forkserver or spawned worker would import the main script again, and
+    a script without an ``if __name__ == "__main__":`` guard would then run again in
+    every worker. The workers ignore Ctrl-C (the parent handles it) so that stopping a
+    server or a script prints no tracebacks from them.
+    """
+    if not _POOL:
+        if progressbar.in_kernel():
+            context = multiprocessing.get_context("forkserver")
+            context.set_forkserver_preload(["prr.simulate"])
+        else:
+            context = multiprocessing.get_context("fork")
+        _POOL.append(ProcessPoolExecutor(MAX_WORKERS, mp_context=context, initializer=_quiet_worker))
+    return _POOL[0]
+
+
+def _quiet_worker():
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None, q0=None,
