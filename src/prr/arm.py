@@ -114,9 +114,24 @@ class TwoLinkArm:
         return abs(self.params.L1 - self.params.L2), self.params.L1 + self.params.L2
 
     def scaled(self, mass=1.0):
-        """The same geometry with every mass and inertia multiplied by `mass` (> 0).
+        """The same geometry with every mass and inertia multiplied by `mass`.
 
         A controller model with a +20 % mass error is ``arm.scaled(1.2)``.
+
+        Parameters
+        ----------
+        mass : float
+            Factor applied to m1, m2, I1 and I2, > 0 (1 keeps the arm unchanged).
+
+        Returns
+        -------
+        TwoLinkArm
+            A new arm with the same lengths, g and D.
+
+        Raises
+        ------
+        ValueError
+            If `mass` is not a finite number > 0.
 
         Examples
         --------
@@ -129,7 +144,27 @@ class TwoLinkArm:
 
     # ---------------------------------------------------------------- dynamics
     def M(self, q):
-        """Inertia matrix M(q) of (26), shape (..., 2, 2)."""
+        """Inertia matrix M(q) of (26).
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles (q1, q2) in rad.
+
+        Returns
+        -------
+        ndarray, shape (..., 2, 2)
+            M(q) in kg m^2, symmetric positive definite.
+
+        Raises
+        ------
+        ValueError
+            If `q` is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        mass_entries, mass_times : the same entries on scalars, for the simulation loop.
+        """
         q = validate.joint_array("q", q)
         m11, m12, m22 = mass_entries(self._k, q[..., 1], ARRAY)
         return np.stack([np.stack([m11, m12], -1),
@@ -140,6 +175,27 @@ class TwoLinkArm:
 
         C = h [[-dq2, -(dq1 + dq2)], [dq1, 0]] with h = m2 L1 l2 sin q2; dM/dt - 2C is
         skew-symmetric. C(q, dq) dq equals the paper's `C_paper(q, dq) dq`.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s (broadcast with `q`).
+
+        Returns
+        -------
+        ndarray, shape (..., 2, 2)
+            C(q, dq) in kg m^2/s.
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        C_paper, coriolis_times
         """
         q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         h = self._k[1] * np.sin(q[..., 1])
@@ -153,6 +209,27 @@ class TwoLinkArm:
 
         C = h [[-2 dq2, -dq2], [dq1, 0]]: the same C dq as `C`, but dM/dt - 2C is not
         skew-symmetric.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s (broadcast with `q`).
+
+        Returns
+        -------
+        ndarray, shape (..., 2, 2)
+            C(q, dq) in kg m^2/s.
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        C
         """
         q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         h = self._k[1] * np.sin(q[..., 1])
@@ -162,23 +239,100 @@ class TwoLinkArm:
                          np.stack([h * d1, z], -1)], -2)
 
     def dM(self, q, dq):
-        """Time derivative dM/dt = sum_i dM/dq_i dq_i along the motion, shape (..., 2, 2)."""
+        """Time derivative dM/dt = sum_i dM/dq_i dq_i along the motion.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s (broadcast with `q`).
+
+        Returns
+        -------
+        ndarray, shape (..., 2, 2)
+            dM/dt in kg m^2/s.
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite or its last axis is not of length 2.
+        """
         q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         w = -self._k[1] * np.sin(q[..., 1]) * dq[..., 1]
         z = np.zeros_like(w)
         return np.stack([np.stack([2 * w, w], -1), np.stack([w, z], -1)], -2)
 
     def G(self, q):
-        """Gravity vector G(q) of (26), shape (..., 2)."""
+        """Gravity vector G(q) of (26).
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+            Gravity torques in N m.
+
+        Raises
+        ------
+        ValueError
+            If `q` is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        gravity : the same on scalars.
+        """
         q = validate.joint_array("q", q)
         return np.stack(gravity(self._k, q[..., 0], q[..., 1], ARRAY), -1)
 
     def friction(self, dq):
-        """Viscous friction torque D dq, shape (..., 2)."""
+        """Viscous friction torque D dq.
+
+        Parameters
+        ----------
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s.
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+            Friction torques in N m (zero for the default D = 0).
+
+        Raises
+        ------
+        ValueError
+            If `dq` is not finite or its last axis is not of length 2.
+        """
         return validate.joint_array("dq", dq) * np.asarray(self.D)
 
     def forward_dynamics(self, q, dq, tau):
-        """Joint accelerations ddq = M^-1 (tau - C dq - G - D dq) of (26), shape (..., 2).
+        """Joint accelerations ddq = M^-1 (tau - C dq - G - D dq) of (26).
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s.
+        tau : array_like, shape (..., 2)
+            Joint torques in N m; the three inputs are broadcast together.
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+            Joint accelerations in rad/s^2.
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        accelerations : the same on scalars, the simulation's hot loop.
 
         Examples
         --------
@@ -194,23 +348,107 @@ class TwoLinkArm:
         return np.stack([ddq1, ddq2], -1)
 
     def kinetic_energy(self, q, dq):
-        """K = dq^T M(q) dq / 2 in J, shape (...)."""
+        """Kinetic energy K = dq^T M(q) dq / 2.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s.
+
+        Returns
+        -------
+        ndarray, shape (...)
+            K in J.
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        potential_energy, energy
+        """
         dq = validate.joint_array("dq", dq)
         return 0.5 * np.einsum("...i,...ij,...j->...", dq, self.M(q), dq)
 
     def potential_energy(self, q):
-        """U = g1 (1 - cos q1) + g2 (1 - cos(q1 + q2)) in J: zero hanging down, shape (...)."""
+        """Potential energy U = g1 (1 - cos q1) + g2 (1 - cos(q1 + q2)), zero hanging down.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+
+        Returns
+        -------
+        ndarray, shape (...)
+            U in J, >= 0.
+
+        Raises
+        ------
+        ValueError
+            If `q` is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        kinetic_energy, energy
+        """
         q = validate.joint_array("q", q)
         _, _, _, g1, g2 = self._k
         return g1 * (1 - np.cos(q[..., 0])) + g2 * (1 - np.cos(q[..., 0] + q[..., 1]))
 
     def energy(self, q, dq):
-        """Total mechanical energy K + U in J."""
+        """Total mechanical energy K + U.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s.
+
+        Returns
+        -------
+        ndarray, shape (...)
+            K + U in J; constant along a torque-free motion of the frictionless arm.
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        kinetic_energy, potential_energy
+        """
         return self.kinetic_energy(q, dq) + self.potential_energy(q)
 
     # -------------------------------------------------------------- kinematics
     def forward_kinematics(self, q):
-        """End-effector position (x, y) in m, shape (..., 2)."""
+        """End-effector position (x, y) of Section IV-B.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+            (x, y) in m.
+
+        Raises
+        ------
+        ValueError
+            If `q` is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        inverse_kinematics, jacobian
+        """
         q = validate.joint_array("q", q)
         L1, L2 = self.params.L1, self.params.L2
         q12 = q[..., 0] + q[..., 1]
@@ -218,7 +456,27 @@ class TwoLinkArm:
                          -L1 * np.cos(q[..., 0]) - L2 * np.cos(q12)], -1)
 
     def jacobian(self, q):
-        """J(q) = d(x, y)/dq, shape (..., 2, 2); det J = L1 L2 sin q2."""
+        """Jacobian J(q) = d(x, y)/dq of the forward kinematics; det J = L1 L2 sin q2.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+
+        Returns
+        -------
+        ndarray, shape (..., 2, 2)
+            J(q) in m/rad.
+
+        Raises
+        ------
+        ValueError
+            If `q` is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        forward_kinematics, jacobian_dot
+        """
         q = validate.joint_array("q", q)
         L1, L2 = self.params.L1, self.params.L2
         q12 = q[..., 0] + q[..., 1]
@@ -227,7 +485,29 @@ class TwoLinkArm:
                          np.stack([L1 * s1 + L2 * s12, L2 * s12], -1)], -2)
 
     def jacobian_dot(self, q, dq):
-        """dJ/dt along the motion, shape (..., 2, 2)."""
+        """Time derivative dJ/dt of the Jacobian along the motion.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 2)
+            Joint angles in rad.
+        dq : array_like, shape (..., 2)
+            Joint velocities in rad/s.
+
+        Returns
+        -------
+        ndarray, shape (..., 2, 2)
+            dJ/dt in m/(rad s).
+
+        Raises
+        ------
+        ValueError
+            If an input is not finite or its last axis is not of length 2.
+
+        See Also
+        --------
+        jacobian
+        """
         q, dq = validate.joint_array("q", q), validate.joint_array("dq", dq)
         L1, L2 = self.params.L1, self.params.L2
         q12 = q[..., 0] + q[..., 1]
@@ -244,7 +524,7 @@ class TwoLinkArm:
         x, y : float or array_like
             End-effector position in m (broadcast together).
         elbow : {+1, -1}
-            Sign of sin q2: +1 (the paper's positive root) or -1.
+            Sign of sin q2: +1 (the paper's positive root, default) or -1.
 
         Returns
         -------
@@ -256,6 +536,11 @@ class TwoLinkArm:
         ValueError
             If a point lies outside the workspace annulus; the message names the point
             and the reachable radii. Rounding within 1e-12 of the boundary is accepted.
+            Also if `elbow` is not +1 or -1, or `x`, `y` are not finite.
+
+        See Also
+        --------
+        forward_kinematics
 
         Examples
         --------
@@ -303,12 +588,42 @@ ARRAY = SimpleNamespace(sin=np.sin, cos=np.cos, sqrt=np.sqrt, atan2=np.arctan2, 
 
 
 def kernel_math(batch):
-    """`SCALAR` for a single run (``batch`` None), `ARRAY` for a batch of runs."""
+    """The math namespace of the kernels: `SCALAR` for a single run, `ARRAY` for a batch.
+
+    Parameters
+    ----------
+    batch : object or None
+        None for a single run; anything else (e.g. the batch size) selects `ARRAY`.
+
+    Returns
+    -------
+    types.SimpleNamespace
+        `SCALAR` if `batch` is None, else `ARRAY`.
+    """
     return SCALAR if batch is None else ARRAY
 
 
 def mass_entries(k, q2, m=SCALAR):
-    """(M11, M12, M22) of M(q) in (26); `k` are the `TwoLinkArm.constants`."""
+    """The entries (M11, M12, M22) of the inertia matrix M(q) of (26).
+
+    Parameters
+    ----------
+    k : tuple of 5 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    q2 : float or ndarray
+        Elbow angle in rad (M depends on q2 only).
+    m : types.SimpleNamespace
+        `SCALAR` (default) for floats, `ARRAY` for numpy arrays.
+
+    Returns
+    -------
+    tuple of 3 float or ndarray
+        M11, M12 (= M21), M22 in kg m^2; M22 is the constant c.
+
+    See Also
+    --------
+    mass_times, TwoLinkArm.M
+    """
     a, b, c, _, _ = k
     b2 = b * m.cos(q2)
     return a + 2 * b2, c + b2, c
@@ -316,6 +631,26 @@ def mass_entries(k, q2, m=SCALAR):
 
 def mass_times(k, q2, v1, v2, m=SCALAR):
     """M(q) v, the inertia matrix of (26) times v, from scalars (or arrays with ARRAY).
+
+    Parameters
+    ----------
+    k : tuple of 5 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    q2 : float or ndarray
+        Elbow angle in rad.
+    v1, v2 : float or ndarray
+        The vector v, e.g. joint accelerations in rad/s^2.
+    m : types.SimpleNamespace
+        `SCALAR` (default) for floats, `ARRAY` for numpy arrays.
+
+    Returns
+    -------
+    tuple of 2 float or ndarray
+        The two components of M(q) v (N m when v is in rad/s^2).
+
+    See Also
+    --------
+    mass_entries, inverse_dynamics, accelerations
 
     Examples
     --------
@@ -328,21 +663,87 @@ def mass_times(k, q2, v1, v2, m=SCALAR):
 
 
 def gravity(k, q1, q2, m=SCALAR):
-    """G(q) of (26) from scalars (or arrays with ARRAY)."""
+    """Gravity vector G(q) of (26) from scalars (or arrays with ARRAY).
+
+    Parameters
+    ----------
+    k : tuple of 5 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    q1, q2 : float or ndarray
+        Joint angles in rad.
+    m : types.SimpleNamespace
+        `SCALAR` (default) for floats, `ARRAY` for numpy arrays.
+
+    Returns
+    -------
+    tuple of 2 float or ndarray
+        (G1, G2) in N m: g1 sin q1 + g2 sin(q1 + q2) and g2 sin(q1 + q2).
+
+    See Also
+    --------
+    TwoLinkArm.G, inverse_dynamics
+    """
     _, _, _, g1, g2 = k
     gs = g2 * m.sin(q1 + q2)
     return g1 * m.sin(q1) + gs, gs
 
 
 def coriolis_times(k, q2, dq1, dq2, m=SCALAR):
-    """C(q, dq) dq = h (-(2 dq1 + dq2) dq2, dq1^2) with h = b sin q2."""
+    """Coriolis and centrifugal torques C(q, dq) dq = h (-(2 dq1 + dq2) dq2, dq1^2).
+
+    h = b sin q2 with b = m2 L1 l2; the same vector for `TwoLinkArm.C` and
+    `TwoLinkArm.C_paper`.
+
+    Parameters
+    ----------
+    k : tuple of 5 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    q2 : float or ndarray
+        Elbow angle in rad.
+    dq1, dq2 : float or ndarray
+        Joint velocities in rad/s.
+    m : types.SimpleNamespace
+        `SCALAR` (default) for floats, `ARRAY` for numpy arrays.
+
+    Returns
+    -------
+    tuple of 2 float or ndarray
+        The two components of C(q, dq) dq in N m.
+
+    See Also
+    --------
+    TwoLinkArm.C, accelerations
+    """
     h = k[1] * m.sin(q2)
     return -h * (2 * dq1 + dq2) * dq2, h * dq1 * dq1
 
 
 def inverse_dynamics(k, q1, q2, u1, u2, m=SCALAR):
-    """M(q) u + G(q): the torque (11) of the computed-torque controllers for the
-    outer-loop acceleration u (Coriolis terms left to the feedback, as in (11))."""
+    """M(q) u + G(q): the torque (11) of the computed-torque controllers.
+
+    The outer-loop acceleration u is qdd* - u of (11), e.g. the bracket of (16) or (29);
+    the Coriolis terms are left to the feedback, as in (11).
+
+    Parameters
+    ----------
+    k : tuple of 5 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    q1, q2 : float or ndarray
+        Joint angles in rad.
+    u1, u2 : float or ndarray
+        Outer-loop acceleration in rad/s^2.
+    m : types.SimpleNamespace
+        `SCALAR` (default) for floats, `ARRAY` for numpy arrays.
+
+    Returns
+    -------
+    tuple of 2 float or ndarray
+        The joint torques (tau1, tau2) in N m.
+
+    See Also
+    --------
+    mass_times, gravity, accelerations
+    """
     t1, t2 = mass_times(k, q2, u1, u2, m)
     g1, g2 = gravity(k, q1, q2, m)
     return t1 + g1, t2 + g2
@@ -354,6 +755,30 @@ def accelerations(k, D, q1, q2, dq1, dq2, tau1, tau2, m=SCALAR):
     The hot loop of `prr.simulate`: plain arithmetic, no small arrays. `k` are the
     `TwoLinkArm.constants`, `D` the friction diagonal (or None for D = 0); tau1, tau2 are
     the torques applied to the joints (any extra friction already subtracted).
+
+    Parameters
+    ----------
+    k : tuple of 5 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    D : sequence of 2 float or None
+        Viscous friction diagonal (d1, d2) in N m s/rad; None for D = 0.
+    q1, q2 : float or ndarray
+        Joint angles in rad.
+    dq1, dq2 : float or ndarray
+        Joint velocities in rad/s.
+    tau1, tau2 : float or ndarray
+        Applied joint torques in N m.
+    m : types.SimpleNamespace
+        `SCALAR` (default) for floats, `ARRAY` for numpy arrays.
+
+    Returns
+    -------
+    tuple of 2 float or ndarray
+        Joint accelerations (ddq1, ddq2) in rad/s^2.
+
+    See Also
+    --------
+    mass_times, inverse_dynamics, TwoLinkArm.forward_dynamics
 
     Examples
     --------
@@ -383,7 +808,8 @@ def lagrangian_model(arm=None):
     Parameters
     ----------
     arm : TwoLinkArm, optional
-        If given, its parameters are substituted; otherwise the result is symbolic.
+        If given, its parameters and g are substituted; otherwise the result is symbolic.
+        Its friction D is not part of the model.
 
     Returns
     -------
