@@ -65,7 +65,24 @@ def dirty_derivative_coefficients(omega_c, sample_time, discretization="tustin")
     sample_time : float
         Ts in s, > 0.
     discretization : {"tustin", "backward"}
-        Tustin's rule s = 2 (z - 1) / (Ts (z + 1)) or backward Euler s = (z - 1) / (Ts z).
+        Tustin's rule s = 2 (z - 1) / (Ts (z + 1)) (default) or backward Euler
+        s = (z - 1) / (Ts z); ignored when `omega_c` is None.
+
+    Returns
+    -------
+    alpha : float
+        Pole of the discrete filter, dimensionless (0 for the backward difference).
+    beta : float
+        Gain on the increment q[k] - q[k-1] in 1/s (1 / Ts for the backward difference).
+
+    Raises
+    ------
+    ValueError
+        If `sample_time` or `omega_c` is not > 0, or `discretization` is unknown.
+
+    See Also
+    --------
+    PDG : the PD+G controller that uses the filter.
 
     Examples
     --------
@@ -95,8 +112,21 @@ class DelayLine:
     sample_time : float
         Ts in s, > 0.
     mode : {"linear", "round"}
-        Linear interpolation between the two samples around t - T, or the sample
-        nearest to it.
+        Linear interpolation between the two samples around t - T (default), or the
+        sample nearest to it.
+
+    Raises
+    ------
+    ValueError
+        If `mode` is unknown, `sample_time` is not > 0 or `delay` is not >= 0.
+
+    See Also
+    --------
+    PRG : the PR+G controller, one delay line per joint.
+
+    Notes
+    -----
+    Before the first sample the line holds the first sample stored (constant history).
 
     Examples
     --------
@@ -137,11 +167,23 @@ class DelayLine:
         return self._n + self._a
 
     def reset(self):
-        """Forget the history; the next sample fills it."""
+        """Forget the history; the next sample stored fills it."""
         self._buf, self._k = None, 0
 
     def step(self, x):
-        """Store the sample x = x(t_k) and return x(t_k - T)."""
+        """Store the sample x = x(t_k) and return x(t_k - T).
+
+        Parameters
+        ----------
+        x : float or ndarray of shape (N,)
+            The current sample, e.g. a joint error in rad (one per run of a batch).
+
+        Returns
+        -------
+        float or ndarray of shape (N,)
+            The delayed sample, interpolated or rounded as set by `mode`; the first
+            sample stored while t_k - T precedes it.
+        """
         L = self.length
         if self._buf is None:
             self._buf = np.tile(np.asarray(x, dtype=float), (L, 1)) if self.batch else [x] * L
@@ -169,6 +211,19 @@ class Controller:
         The joint reference (q1*, q2*, dq1*, dq2*, ddq1*, ddq2*) at a time, e.g.
         `prr.trajectory.PaperTrajectory` or its `sampled` table (the default: the paper's
         reference tabulated at Ts over 25 s).
+    batch : int or None
+        Number of runs N driven at once; None for a single run. A list of models sets
+        it to the list's length.
+
+    Raises
+    ------
+    ValueError
+        If `sample_time` is not > 0, `model` is not a `prr.arm.TwoLinkArm` (or a list
+        of them, one per run), or `reference` has no method ``at``.
+
+    See Also
+    --------
+    PDG, PRG
     """
 
     name = "controller"
@@ -195,23 +250,64 @@ class Controller:
             raise ValueError("reference must have a method at(t) returning the joint reference")
 
     def reset(self):
-        """Return to the state before the first sample."""
+        """Return to the state before the first sample (filter state, delay lines)."""
 
     def update(self, t, q):
-        """Torque (tau1, tau2) in N m for the measured q = (q1, q2) at time t."""
+        """Torque (11) for the measured joint angles q at time t, one call per sample.
+
+        PD+G computes u of (36) and PR+G u of (38); both return M(q) u + G(q) with the
+        controller's model.
+
+        Parameters
+        ----------
+        t : float
+            Time in s at which the reference is read.
+        q : pair of float or of ndarray (N,)
+            Measured joint angles (q1, q2) in rad (one column per run of a batch).
+
+        Returns
+        -------
+        tuple of 2 float or ndarray (N,)
+            Torques (tau1, tau2) in N m, before any saturation.
+        """
         raise NotImplementedError
 
     def _torque(self, q1, q2, u1, u2):
         return inverse_dynamics(self._k, q1, q2, u1, u2, self._m)
 
     def settings(self):
-        """The settings that define this controller, as a dict."""
+        """The settings that define this controller.
+
+        Returns
+        -------
+        dict
+            ``controller`` (name) and ``sample_time`` in s, plus for PD+G ``kP``, ``kD``,
+            ``omega_c``, ``discretization`` and for PR+G ``kP``, ``kR``, ``T``,
+            ``delay_mode`` (gains as lists).
+        """
         return {"controller": self.name, "sample_time": self.sample_time}
 
     @classmethod
     def stack(cls, controllers):
-        """One batch controller that runs each of `controllers` (all of this class, one
-        sample time and one reference) as a column of numpy arrays."""
+        """One batch controller that runs each of `controllers` as a column of arrays.
+
+        Parameters
+        ----------
+        controllers : iterable of Controller
+            Single (not batch) controllers, all of this class, with one sample time and
+            one reference object (and one discretization or delay_mode).
+
+        Returns
+        -------
+        Controller
+            A controller of this class with ``batch = len(controllers)``.
+
+        Raises
+        ------
+        ValueError
+            If `controllers` is empty, mixes classes, holds a batch controller, or its
+            members differ in sample time, reference, discretization or delay_mode.
+        """
         controllers = list(controllers)
         if not controllers or not all(type(c) is cls for c in controllers):
             raise ValueError(f"controllers must be a non-empty list of {cls.__name__}")
@@ -265,9 +361,20 @@ class PDG(Controller):
         default; the paper also uses 100 and None, no filter). A sequence gives one per
         run of a batch.
     discretization : {"tustin", "backward"}
-        How the filter is discretized at the sample time.
+        How the filter is discretized at the sample time (default Tustin).
     sample_time, model, reference
         See `Controller`.
+
+    Raises
+    ------
+    ValueError
+        If a gain is negative, not finite or not of shape (2,) or (2, N), if batch
+        sizes of gains, cut-offs and models differ, or as `Controller` and
+        `dirty_derivative_coefficients` raise.
+
+    See Also
+    --------
+    PRG, dirty_derivative_coefficients, prr.tuning.pd_gains
 
     Examples
     --------
@@ -352,6 +459,16 @@ class PRG(Controller):
         How a delay that is not a whole number of samples is read (see the module notes).
     sample_time, model, reference
         See `Controller`.
+
+    Raises
+    ------
+    ValueError
+        If a gain or delay is negative, not finite or not of shape (2,) or (2, N), if
+        batch sizes differ, if `delay_mode` is unknown, or as `Controller` raises.
+
+    See Also
+    --------
+    PDG, DelayLine, prr.tuning.pr_gains
 
     Examples
     --------
