@@ -109,6 +109,11 @@ class Encoder:
         Pulses per revolution of one channel (300 in Section V).
     decoding : int
         Counts per pulse: 1, 2 or 4 (x4 counts every edge of both channels).
+
+    Raises
+    ------
+    ValueError
+        If `ppr` is not a positive integer or `decoding` is not 1, 2 or 4.
     """
 
     ppr: int = 300
@@ -133,7 +138,23 @@ class Encoder:
 
 @dataclass(frozen=True)
 class PRDesign:
-    """Design parameters nu, delta, kappa of the PR+G rule (39), one entry per joint."""
+    """Design parameters nu, delta, kappa of the PR+G rule (39), one entry per joint.
+
+    Defaults are the choices of Section V.
+
+    Attributes
+    ----------
+    nu : tuple of float
+        Natural frequency nu_i in rad/s, > 0; (50, 45) = omega0 of the PD+G design.
+    delta : tuple of float
+        Damping ratio delta_i of the design polynomial (20), 0 < delta < 1; (0.7, 0.7).
+    kappa : tuple of float
+        Extra stiffness kappa_i in 1/s^2, > 0; (196, 196).
+
+    See Also
+    --------
+    prr.tuning.pr_gains, prr.tuning.paper_pr_gains
+    """
 
     nu: tuple = (50.0, 45.0)
     delta: tuple = (0.7, 0.7)
@@ -142,7 +163,21 @@ class PRDesign:
 
 @dataclass(frozen=True)
 class PDDesign:
-    """Design parameters omega0, zeta of the PD+G rule (37), one entry per joint."""
+    """Design parameters omega0, zeta of the PD+G rule (37), one entry per joint.
+
+    Defaults are the choices of Section V.
+
+    Attributes
+    ----------
+    omega0 : tuple of float
+        Natural frequency omega0_i of (33) in rad/s, > 0; (50, 45).
+    zeta : tuple of float
+        Damping ratio zeta_i of (33), > 0; (0.7, 0.7).
+
+    See Also
+    --------
+    prr.tuning.pd_gains, prr.tuning.paper_pd_gains
+    """
 
     omega0: tuple = (50.0, 45.0)
     zeta: tuple = (0.7, 0.7)

@@ -50,7 +50,15 @@ class PRGains:
 
 @dataclass(frozen=True)
 class PDGains:
-    """Gains of a PD+G joint, eqs (34)-(35): kP = omega0^2, kD = 2 zeta omega0."""
+    """Gains of a PD+G joint, eqs (34)-(35): kP = omega0^2, kD = 2 zeta omega0.
+
+    Attributes
+    ----------
+    kP : float or ndarray
+        Proportional gain in 1/s^2, eq (34).
+    kD : float or ndarray
+        Derivative gain in 1/s, eq (35).
+    """
 
     kP: object
     kD: object
@@ -80,7 +88,12 @@ def pr_gains(nu, delta, kappa):
     ------
     ValueError
         If an argument is non-finite, of the wrong shape or outside its range; the
-        message names the parameter and the range.
+        message names the parameter and the range. Also if kappa is so large that
+        kR of (25) underflows to 0.
+
+    See Also
+    --------
+    paper_pr_gains, pd_gains, prr.symbolic
 
     Examples
     --------
@@ -126,14 +139,22 @@ def pd_gains(omega0, zeta):
     zeta : float or sequence of float
         Damping ratio, > 0.
 
+    Scalars broadcast against per-joint sequences.
+
     Returns
     -------
     PDGains
+        kP = omega0^2 in 1/s^2 and kD = 2 zeta omega0 in 1/s: floats if every argument
+        is a scalar, else arrays with one entry per joint.
 
     Raises
     ------
     ValueError
         If an argument is non-finite, of the wrong shape or not positive.
+
+    See Also
+    --------
+    paper_pd_gains, pr_gains
 
     Examples
     --------
@@ -147,12 +168,56 @@ def pd_gains(omega0, zeta):
 
 
 def paper_pr_gains(design=params.PAPER_PR):
-    """PR+G gains of both joints for the design choices of Section V, eq (39)."""
+    """PR+G gains of both joints for the design choices of Section V, eq (39).
+
+    Parameters
+    ----------
+    design : prr.params.PRDesign
+        nu (rad/s), delta and kappa (1/s^2) per joint; default `prr.params.PAPER_PR`
+        (nu = (50, 45), delta = 0.7, kappa = 196).
+
+    Returns
+    -------
+    PRGains
+        Arrays with one entry per joint; for the default kR = (434.538, 368.070) and
+        T = (0.0261, 0.0285) s.
+
+    Raises
+    ------
+    ValueError
+        As `pr_gains` raises.
+
+    See Also
+    --------
+    pr_gains, paper_pd_gains
+    """
     return pr_gains(design.nu, design.delta, design.kappa)
 
 
 def paper_pd_gains(design=params.PAPER_PD):
-    """PD+G gains of both joints for the design choices of Section V, eq (37)."""
+    """PD+G gains of both joints for the design choices of Section V, eq (37).
+
+    Parameters
+    ----------
+    design : prr.params.PDDesign
+        omega0 (rad/s) and zeta per joint; default `prr.params.PAPER_PD`
+        (omega0 = (50, 45), zeta = 0.7).
+
+    Returns
+    -------
+    PDGains
+        Arrays with one entry per joint; for the default kP = (2500, 2025) and
+        kD = (70, 63).
+
+    Raises
+    ------
+    ValueError
+        As `pd_gains` raises.
+
+    See Also
+    --------
+    pd_gains, paper_pr_gains
+    """
     return pd_gains(design.omega0, design.zeta)
 
 
