@@ -84,6 +84,7 @@ def solve_dde(f, history, delays, t_end, rtol=1e-9, atol=1e-12, max_step=np.inf)
     Returns
     -------
     DDESolution
+        The solver's steps (t, x) on [0, t_end] and a callable dense interpolant.
 
     Raises
     ------
@@ -91,6 +92,10 @@ def solve_dde(f, history, delays, t_end, rtol=1e-9, atol=1e-12, max_step=np.inf)
         If a delay or t_end is not finite and positive.
     RuntimeError
         If the ODE solver fails on an interval.
+
+    See Also
+    --------
+    prr.simulate.simulate_dde : the closed loop of the arm solved with this function.
 
     Examples
     --------

@@ -37,6 +37,15 @@ _K = sp.Symbol("K", positive=True)  # nu^2 (1 - delta^2) + kappa, > 0 for a real
 def quasi_polynomial():
     """The design quasi-polynomial (20): s^2 + 2 delta nu s + nu^2 + kappa - kR e^{-sT}.
 
+    Returns
+    -------
+    sympy.Expr
+        An expression in the module symbols s, delta, nu, kappa, kR and T.
+
+    See Also
+    --------
+    shifted_quasi_polynomial, triple_root_conditions
+
     Examples
     --------
     >>> quasi_polynomial()
@@ -50,6 +59,15 @@ def shifted_quasi_polynomial():
 
     A root of (20) at -sigma is a root of (21) at 0, and the roots of (20) all have
     real part < -sigma exactly when those of (21) lie in the open left half-plane.
+
+    Returns
+    -------
+    sympy.Expr
+        The expanded expression in s, sigma, delta, nu, kappa, kR and T.
+
+    See Also
+    --------
+    quasi_polynomial, triple_root_conditions
     """
     return sp.expand(quasi_polynomial().subs(s, s - sigma))
 
@@ -59,8 +77,12 @@ def triple_root_conditions():
 
     Returns
     -------
-    list of sympy.Expr
-        Each expression must vanish; they contain kR e^{sigma T}.
+    list of 3 sympy.Expr
+        P, P' and P'' of (21) at s = 0; each must vanish. They contain kR e^{sigma T}.
+
+    See Also
+    --------
+    shifted_quasi_polynomial, derive_tuning
     """
     P = shifted_quasi_polynomial()
     return [sp.simplify(sp.diff(P, s, k).subs(s, 0)) for k in range(3)]
@@ -94,11 +116,17 @@ def derive_tuning():
     Returns
     -------
     TuningDerivation
+        The conditions, the displayed steps and the solved sigma*, T, kR, kP in terms of
+        nu, delta and kappa; they equal `paper_rule`.
 
     Raises
     ------
     RuntimeError
         If sympy does not find exactly one solution with T > 0 (it always does).
+
+    See Also
+    --------
+    paper_rule, third_derivative_at_root, prr.tuning.pr_gains
 
     Examples
     --------
@@ -151,7 +179,12 @@ def paper_rule():
     Returns
     -------
     dict
-        Keys "sigma", "T", "kR", "kP" mapping to sympy expressions in nu, delta, kappa.
+        Keys "sigma", "T", "kR", "kP" mapping to sympy expressions in nu, delta, kappa:
+        (22), (24), (25) and (23).
+
+    See Also
+    --------
+    derive_tuning, prr.tuning.pr_gains
     """
     root = sp.sqrt(nu**2 * (1 - delta**2) + kappa)
     sigma_star = delta * nu + root                                       # (22)
@@ -166,6 +199,21 @@ def paper_rule():
 
 def third_derivative_at_root(derivation=None):
     """d^3/ds^3 of (21) at s = 0 on the rule: non-zero, so the root is exactly triple.
+
+    Parameters
+    ----------
+    derivation : TuningDerivation, optional
+        The rule to substitute; by default a fresh `derive_tuning()`.
+
+    Returns
+    -------
+    sympy.Expr
+        The simplified third derivative, 2T, positive for every admissible nu, delta,
+        kappa.
+
+    See Also
+    --------
+    derive_tuning, triple_root_conditions
 
     Examples
     --------

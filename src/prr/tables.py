@@ -17,7 +17,24 @@ __all__ = ["format_table"]
 
 
 def format_table(headers, rows, markdown=False):
-    """Rows of already formatted cells as aligned plain text, or as a Markdown table."""
+    """Rows of already formatted cells as aligned plain text, or as a Markdown table.
+
+    Parameters
+    ----------
+    headers : sequence of str
+        Column titles.
+    rows : iterable of sequences
+        The cells, one sequence per row with one cell per header; cells are turned into
+        text with str.
+    markdown : bool
+        If True, a Markdown pipe table; else (default) columns left-aligned to their
+        widest cell and separated by two spaces, under a rule of dashes.
+
+    Returns
+    -------
+    str
+        The table, lines joined by newlines, without a trailing newline.
+    """
     rows = [[str(c) for c in row] for row in rows]
     if markdown:
         lines = [headers, ["---"] * len(headers)] + rows
