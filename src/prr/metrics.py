@@ -54,6 +54,10 @@ def isi(t, e):
     ValueError
         If t is not increasing or e does not have one finite row per time.
 
+    See Also
+    --------
+    rms, summary
+
     Examples
     --------
     >>> isi([0.0, 1.0, 2.0], [1.0, 1.0, 1.0])
@@ -65,6 +69,28 @@ def isi(t, e):
 
 def rms(e, axis=0):
     """Root mean square of e along `axis` (per joint for e of shape (n, joints)).
+
+    Parameters
+    ----------
+    e : array_like
+        Samples, e.g. a tracking error in rad or a torque in N m.
+    axis : int or None
+        Axis to average over; default 0 (time), None for all entries.
+
+    Returns
+    -------
+    float or ndarray
+        sqrt(mean(e^2)) in the units of e; one entry per joint for e of shape
+        (n, joints).
+
+    Raises
+    ------
+    ValueError
+        If e is empty or not finite.
+
+    See Also
+    --------
+    isi, summary
 
     Examples
     --------
@@ -103,6 +129,10 @@ def spectrum(x, sample_time, segment=1024):
     ------
     ValueError
         If x is not finite or too short, or a parameter is out of range.
+
+    See Also
+    --------
+    band_power, peak_frequency
 
     Examples
     --------
@@ -144,12 +174,23 @@ def band_power(f, psd, f_min=0.0, f_max=None):
     f, psd : ndarray
         As returned by `spectrum`.
     f_min, f_max : float
-        Band edges in Hz (f_max default: the Nyquist frequency).
+        Band edges in Hz, f_min >= 0 (default 0) and f_max > 0 (default None: the last
+        frequency of f, the Nyquist frequency).
 
     Returns
     -------
     float or ndarray
         Power in units of x^2, per column of psd.
+
+    Raises
+    ------
+    ValueError
+        If f is not 1-D with at least 2 entries, psd has not one row per frequency, an
+        edge is out of range, or no frequency lies in the band.
+
+    See Also
+    --------
+    spectrum, peak_frequency
 
     Examples
     --------
@@ -163,6 +204,28 @@ def band_power(f, psd, f_min=0.0, f_max=None):
 
 def peak_frequency(f, psd, f_min=0.0, f_max=None):
     """The frequency of the largest psd value in f_min <= f <= f_max, per column.
+
+    Parameters
+    ----------
+    f, psd : array_like
+        As returned by `spectrum`: frequencies in Hz and one row of psd per frequency.
+    f_min, f_max : float
+        Band edges in Hz, f_min >= 0 (default 0) and f_max > 0 (default None: the last
+        frequency of f).
+
+    Returns
+    -------
+    float or ndarray
+        Frequency in Hz, one per column of psd.
+
+    Raises
+    ------
+    ValueError
+        As `band_power` raises.
+
+    See Also
+    --------
+    spectrum, band_power
 
     Examples
     --------
@@ -185,7 +248,18 @@ def saturation_fraction(tau, limits, rtol=1e-9):
     limits : sequence of float
         Limit per joint in N m, > 0.
     rtol : float
-        Relative tolerance, >= 0.
+        Relative tolerance, >= 0: |tau_i| >= limit (1 - rtol) counts as saturated.
+
+    Returns
+    -------
+    ndarray, shape (joints,)
+        Fraction of samples in [0, 1] per joint.
+
+    Raises
+    ------
+    ValueError
+        If a limit is not > 0, tau is not finite of shape (n, joints) with one column per
+        limit, or rtol is negative.
 
     Examples
     --------
@@ -206,6 +280,7 @@ def summary(run, limits=(4.412, 0.294), f_high=HIGH_FREQUENCY, segment=1024):
     Parameters
     ----------
     run : prr.simulate.SimulationResult
+        A run sampled at a constant step (its t, e and tau are used).
     limits : sequence of 2 float
         Torque limits in N m (Section V by default) for the saturation fraction.
     f_high : float
@@ -220,6 +295,10 @@ def summary(run, limits=(4.412, 0.294), f_high=HIGH_FREQUENCY, segment=1024):
         RMS of the applied torque, N m; ``power_above`` torque power above f_high,
         N^2 m^2; ``peak_hz`` frequency of the largest spectral peak above f_high, Hz;
         ``saturation`` fraction of samples at or beyond the limit. One entry per joint.
+
+    See Also
+    --------
+    isi, rms, spectrum, band_power, peak_frequency, saturation_fraction
 
     Examples
     --------
