@@ -66,6 +66,12 @@ class CartesianPath:
     times : tuple of 5 float
         Start of the move A -> B, its end, the start of the circle, its end, and the end
         of the move B -> A, in s (increasing).
+
+    Raises
+    ------
+    ValueError
+        If a point is not a finite pair (x, y), the radius is not > 0, `times` are not 5
+        increasing values >= 0, or `via` does not lie on the circle (to 1e-12 m).
     """
 
     start: tuple = (0.0, -0.38)
@@ -102,6 +108,16 @@ def quintic(u):
     """Quintic time scaling s(u) = 10u^3 - 15u^4 + 6u^5 and its first two derivatives.
 
     s(0) = 0, s(1) = 1, and s', s'' vanish at both ends. Works on floats and arrays.
+
+    Parameters
+    ----------
+    u : float or ndarray
+        Normalized time (t - t_start) / duration, in [0, 1] where it is used.
+
+    Returns
+    -------
+    s, ds, dds : float or ndarray
+        s(u) and its derivatives ds/du, d^2s/du^2, of the shape of `u`.
 
     Examples
     --------
@@ -200,7 +216,27 @@ class PaperTrajectory:
 
     # ------------------------------------------------------------ evaluation
     def cartesian(self, t):
-        """End-effector reference p*, dp*, ddp* at times `t`, each of shape t.shape + (2,)."""
+        """End-effector reference p*, dp*, ddp* at times `t`, from the joint reference.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times in s.
+
+        Returns
+        -------
+        p, dp, ddp : ndarray, each of shape t.shape + (2,)
+            (x*, y*) in m, its velocity in m/s and acceleration in m/s^2.
+
+        Raises
+        ------
+        ValueError
+            As `joint` raises.
+
+        See Also
+        --------
+        joint
+        """
         t = validate.finite("t", t)
         q, dq, ddq = self.joint(t)
         arm = self.arm
@@ -212,8 +248,22 @@ class PaperTrajectory:
         return p, dp, ddp
 
     def joint(self, t):
-        """Joint reference q*, dq*, ddq* at times `t` (rad, rad/s, rad/s^2), each of shape
-        t.shape + (2,).
+        """Joint reference q*, dq*, ddq* at times `t`, vectorized.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times in s; before the first and after the last way-point time the arm rests
+            at A.
+
+        Returns
+        -------
+        q, dq, ddq : ndarray, each of shape t.shape + (2,)
+            (q1*, q2*) in rad, dq* in rad/s and ddq* in rad/s^2.
+
+        See Also
+        --------
+        at, cartesian
 
         Raises
         ------
@@ -241,6 +291,27 @@ class PaperTrajectory:
     def at(self, t):
         """The joint reference at one time t as six floats (q1, q2, dq1, dq2, ddq1, ddq2):
         the scalar fast path a controller calls every sample.
+
+        Parameters
+        ----------
+        t : float
+            Time in s (not checked).
+
+        Returns
+        -------
+        tuple of 6 float
+            q1*, q2* in rad, dq1*, dq2* in rad/s, ddq1*, ddq2* in rad/s^2; the same values
+            as `joint`.
+
+        Raises
+        ------
+        ValueError
+            With ``transfer="line"``, if t lands exactly on the singular stretched arm
+            while moving.
+
+        See Also
+        --------
+        joint, sampled
 
         Examples
         --------
@@ -320,7 +391,25 @@ class PaperTrajectory:
         return q1, q2, dq1, dq2, (j22 * bx - j12 * by) / det, (j11 * by - j21 * bx) / det
 
     def sampled(self, sample_time, t_end=PAPER_DURATION):
-        """This reference tabulated at the controller's sample instants (`SampledReference`)."""
+        """This reference tabulated at the controller's sample instants.
+
+        Parameters
+        ----------
+        sample_time : float
+            Grid step in s, > 0 (the controller's Ts).
+        t_end : float
+            Last tabulated time in s, > 0; default `PAPER_DURATION` (25 s).
+
+        Returns
+        -------
+        SampledReference
+            The table on k * sample_time, k = 0 ... round(t_end / sample_time).
+
+        Raises
+        ------
+        ValueError
+            If `sample_time` or `t_end` is not > 0.
+        """
         return SampledReference(self, sample_time, t_end)
 
 
@@ -338,7 +427,16 @@ class SampledReference:
     sample_time : float
         Grid step in s, > 0.
     t_end : float
-        Last tabulated time in s, > 0.
+        Last tabulated time in s, > 0; default `PAPER_DURATION` (25 s).
+
+    Raises
+    ------
+    ValueError
+        If `sample_time` or `t_end` is not > 0.
+
+    See Also
+    --------
+    PaperTrajectory.sampled
 
     Examples
     --------
@@ -370,11 +468,34 @@ class SampledReference:
         return {k: v for k, v in self.__dict__.items() if k != "rows"}
 
     def joint(self, t):
-        """Exact reference (delegated), as `PaperTrajectory.joint`."""
+        """Exact reference (delegated), as `PaperTrajectory.joint`.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times in s.
+
+        Returns
+        -------
+        q, dq, ddq : ndarray, each of shape t.shape + (2,)
+            The joint reference in rad, rad/s and rad/s^2.
+        """
         return self.reference.joint(t)
 
     def at(self, t):
-        """Six floats (q1, q2, dq1, dq2, ddq1, ddq2) at time t."""
+        """Six floats (q1, q2, dq1, dq2, ddq1, ddq2) at time t.
+
+        Parameters
+        ----------
+        t : float
+            Time in s. A grid instant (to 1e-9 of a sample) within the table reads its
+            row; any other time falls back to the exact ``reference.at(t)``.
+
+        Returns
+        -------
+        tuple of 6 float
+            q* in rad, dq* in rad/s, ddq* in rad/s^2 for both joints.
+        """
         rows = self.rows
         k = round(t / self.sample_time)
         if 0 <= k < len(rows) and abs(t - k * self.sample_time) <= 1e-9 * self.sample_time:
