@@ -47,7 +47,27 @@ DQ_MAX = 1000.0
 
 
 class DivergenceError(RuntimeError):
-    """A simulation left its bounds; `t`, `joint` (1 or 2) and `run` say where."""
+    """A simulation left its bounds; `t`, `joint` (1 or 2) and `run` say where.
+
+    Parameters
+    ----------
+    t : float
+        Time in s at the end of the sample in which the bound was first exceeded.
+    joint : {1, 2}
+        The joint whose state left the bound.
+    name : {"q", "dq"}
+        Which state: the angle (rad) or the rate (rad/s).
+    value : float
+        Its value (possibly inf or NaN).
+    bound : float
+        The bound on its magnitude, `q_max` in rad or `dq_max` in rad/s.
+    run : int, optional
+        Index of the run in a batch; None for a single run.
+
+    See Also
+    --------
+    simulate, simulate_batch
+    """
 
     def __init__(self, t, joint, name, value, bound, run=None):
         self.t, self.joint, self.run = t, joint, run
@@ -103,11 +123,41 @@ class SimulationResult:
     settings: dict = field(default_factory=dict)
 
     def peak_error(self, t_min=0.0):
-        """max |e_i| over t >= t_min, per joint, in rad."""
+        """Peak tracking error max |e_i| over t >= t_min, per joint.
+
+        Parameters
+        ----------
+        t_min : float
+            Start of the window in s; default 0, the whole run.
+
+        Returns
+        -------
+        ndarray, shape (2,)
+            max |e_i| in rad for each joint.
+
+        Raises
+        ------
+        ValueError
+            If no sample has t >= t_min (numpy's error for an empty maximum).
+
+        See Also
+        --------
+        cartesian_error, prr.metrics.summary
+        """
         return np.abs(self.e[self.t >= t_min]).max(axis=0)
 
     def cartesian_error(self):
-        """Distance |p - p*| of the end effector from its reference in m, shape (n,)."""
+        """Distance |p - p*| of the end effector from its reference.
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            The Cartesian tracking error in m at each sample.
+
+        See Also
+        --------
+        peak_error
+        """
         return np.hypot(self.x - self.x_ref, self.y - self.y_ref)
 
 
@@ -277,20 +327,30 @@ def simulate(controller, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measur
     substeps : int
         RK4 steps per sample, >= 1.
     q_max, dq_max : float
-        Divergence bounds on |q| (rad) and |dq| (rad/s).
+        Divergence bounds on |q| (rad, default `Q_MAX` = 100) and |dq| (rad/s, default
+        `DQ_MAX` = 1000), > 0.
 
     Any of `measure`, `actuate`, `friction` with a ``reset()`` method is reset first.
 
     Returns
     -------
     SimulationResult
+        One row per sample t_k = k Ts, k = 0 ... t_end / Ts, Ts the controller's sample
+        time.
 
     Raises
     ------
     ValueError
-        For bad arguments.
+        If `controller` is not a `prr.control.Controller` or is a batch controller,
+        `t_end` is not > 0 or not a whole number of sample times, `substeps` is not an
+        integer >= 1, a bound is not > 0, `plant` is not a `prr.arm.TwoLinkArm`, or
+        q0, dq0 are not of shape (2,).
     DivergenceError
         If the state leaves the bounds or stops being finite.
+
+    See Also
+    --------
+    simulate_batch, simulate_dde, prr.hardware.Bench
 
     Examples
     --------
@@ -329,6 +389,8 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
     plant : TwoLinkArm or list of N of them
         One plant for every run, or one per run.
     q0, dq0 : array_like, shape (2,) or (N, 2)
+        Initial angles in rad and rates in rad/s, shared or one row per run; q0
+        defaults to q*(0).
     measure, actuate, friction : callable, optional
         As in `simulate`; vectorized, they are called with arrays of shape (N,) and reset
         once, otherwise with floats and reset before each run.
@@ -350,8 +412,17 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
 
     Raises
     ------
-    ValueError, DivergenceError
-        As `simulate`; a divergence names the run.
+    ValueError
+        As `simulate`, and if `controllers` is empty or not made of controllers,
+        `workers` is not an integer >= 1, ``vectorize=False`` is given a batch
+        controller, the controllers cannot be stacked, or a per-run argument does not
+        hold N entries.
+    DivergenceError
+        As `simulate`; it names the run.
+
+    See Also
+    --------
+    simulate, simulate_dde
 
     Examples
     --------
@@ -452,9 +523,9 @@ def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None,
     Parameters
     ----------
     gains : prr.tuning.PRGains, optional
-        Default `prr.tuning.paper_pr_gains()`.
+        kP, kR (1/s^2) and T (s) per joint; default `prr.tuning.paper_pr_gains()`.
     t_end : float
-        Length of the run in s.
+        Length of the run in s, > 0.
     plant, model : prr.arm.TwoLinkArm, optional
         The arm, and the controller's model of it (both Table 1 by default).
     reference : object with ``at(t)`` and ``joint(t)``, optional
@@ -462,14 +533,26 @@ def simulate_dde(gains=None, t_end=25.0, plant=None, model=None, reference=None,
     q0, dq0 : sequence of 2 float
         Initial state; q0 defaults to q*(0).
     sample_time : float
-        Output grid step of the result in s (the solver chooses its own steps).
+        Output grid step of the result in s, > 0 (the solver chooses its own steps).
     rtol, atol : float
         Tolerances of the ODE solver.
 
     Returns
     -------
     SimulationResult
-        On the grid k * sample_time; tau is the continuous torque at those instants.
+        On the grid k * sample_time up to t_end; tau is the continuous torque at those
+        instants (tau_cmd = tau and q_measured = q).
+
+    Raises
+    ------
+    ValueError
+        If `t_end`, `sample_time` or a delay T is not > 0, or q0, dq0 are not pairs.
+    RuntimeError
+        If the ODE solver fails (from `prr.dde.solve_dde`).
+
+    See Also
+    --------
+    simulate, simulate_batch, prr.dde.solve_dde
 
     Examples
     --------
