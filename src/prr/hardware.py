@@ -98,6 +98,16 @@ class EncoderReading:
         restarts the sequence, so two runs see the same noise. In a vectorized batch
         (`prr.simulate.simulate_batch` with arrays) each run draws its own noise.
 
+    Raises
+    ------
+    ValueError
+        If `encoder` is neither a `prr.params.Encoder` nor None, `noise` is negative or
+        `seed` is not an integer.
+
+    See Also
+    --------
+    quantize, Bench.seams
+
     Examples
     --------
     >>> read = EncoderReading(params.ENCODER)
@@ -159,6 +169,15 @@ class Actuator:
         Computation delay in samples, 0 or 1: with 1 the torque computed at t_k is
         applied one sample later (the first sample applies its own command).
 
+    Raises
+    ------
+    ValueError
+        If a limit is not > 0 or `delay` is not 0 or 1.
+
+    See Also
+    --------
+    Bench.seams
+
     Examples
     --------
     >>> act = Actuator((4.412, 0.294), delay=1)
@@ -208,6 +227,15 @@ class Friction:
     smoothing : float
         v_s in rad/s, > 0.
 
+    Raises
+    ------
+    ValueError
+        If a friction coefficient is negative or `smoothing` is not > 0.
+
+    See Also
+    --------
+    BENCH_FRICTION, LoopDamping
+
     Examples
     --------
     >>> f = Friction(viscous=(0.1, 0.0), coulomb=(0.05, 0.01))
@@ -241,6 +269,15 @@ class LoopDamping:
         c_i in 1/s, >= 0.
     arm : prr.arm.TwoLinkArm, optional
         The plant whose M(q) is used (default Table 1).
+
+    Raises
+    ------
+    ValueError
+        If `damping` is not two values >= 0.
+
+    See Also
+    --------
+    Friction
 
     Examples
     --------
@@ -286,6 +323,12 @@ class Bench:
     the x4 encoder, noise of `BENCH_NOISE_COUNTS` counts, the motor limits, whole-sample
     delays and `BENCH_FRICTION`; no computation delay.
 
+    Raises
+    ------
+    ValueError
+        If a setting is out of range, as `EncoderReading`, `Actuator` and `Friction`
+        raise.
+
     Examples
     --------
     >>> Bench().seams()
@@ -313,8 +356,27 @@ class Bench:
 
     @classmethod
     def paper(cls, **changes):
-        """The bench of Section V with every effect on (see the class notes); keyword
-        arguments change single settings, e.g. ``Bench.paper(saturation=None)``."""
+        """The bench of Section V with every effect on (see the class notes).
+
+        Parameters
+        ----------
+        **changes
+            Fields of `Bench` to change, e.g. ``Bench.paper(saturation=None)``.
+
+        Returns
+        -------
+        Bench
+            x4 encoder, noise of `BENCH_NOISE_COUNTS` counts, seed 0, the motor limits
+            (4.412, 0.294) N m, whole-sample delays and `BENCH_FRICTION`, no computation
+            delay, with `changes` applied.
+
+        Raises
+        ------
+        ValueError
+            If a changed setting is out of range.
+        TypeError
+            If a keyword is not a field of `Bench`.
+        """
         enc = params.ENCODER
         base = cls(encoder=enc, noise=BENCH_NOISE_COUNTS * enc.resolution, seed=0,
                    saturation=params.ACTUATORS.tau_max, computation_delay=0, round_delays=True,
@@ -322,8 +384,18 @@ class Bench:
         return replace(base, **changes)
 
     def seams(self):
-        """The ``measure``, ``actuate`` and ``friction`` arguments of `prr.simulate.simulate`
-        (None where the effect is off)."""
+        """The ``measure``, ``actuate`` and ``friction`` arguments of `prr.simulate.simulate`.
+
+        Returns
+        -------
+        dict
+            ``measure`` an `EncoderReading`, ``actuate`` an `Actuator`, ``friction`` a
+            `Friction`; each None where its effect is off. New objects at every call.
+
+        See Also
+        --------
+        pr, pd, prr.simulate.simulate
+        """
         measure = (EncoderReading(self.encoder, self.noise, self.seed)
                    if self.encoder is not None or self.noise else None)
         actuate = (Actuator(self.saturation, self.computation_delay)
@@ -333,9 +405,47 @@ class Bench:
         return {"measure": measure, "actuate": actuate, "friction": friction}
 
     def pr(self, gains=None, **kwargs):
-        """A `prr.control.PRG` reading its delays as this bench does."""
+        """A `prr.control.PRG` reading its delays as this bench does.
+
+        Parameters
+        ----------
+        gains : prr.tuning.PRGains, optional
+            Default `prr.tuning.paper_pr_gains()`.
+        **kwargs
+            Other arguments of `prr.control.PRG` (sample_time, model, reference).
+
+        Returns
+        -------
+        prr.control.PRG
+            With ``delay_mode="round"`` if `round_delays`, else ``"linear"``.
+
+        See Also
+        --------
+        pd, seams
+        """
         return PRG(gains, delay_mode="round" if self.round_delays else "linear", **kwargs)
 
     def pd(self, omega_c=params.PAPER_CUTOFF, gains=None, **kwargs):
-        """A `prr.control.PDG` with the cut-off `omega_c` (None: no filter)."""
+        """A `prr.control.PDG` with the cut-off `omega_c` (None: no filter).
+
+        Parameters
+        ----------
+        omega_c : float or None
+            Cut-off of the dirty derivative in rad/s, > 0; default
+            `prr.params.PAPER_CUTOFF` (300). None for the unfiltered difference.
+        gains : prr.tuning.PDGains, optional
+            Default `prr.tuning.paper_pd_gains()`.
+        **kwargs
+            Other arguments of `prr.control.PDG` (discretization, sample_time, model,
+            reference).
+
+        Returns
+        -------
+        prr.control.PDG
+            The controller; this bench's settings do not change it.
+
+        See Also
+        --------
+        pr, seams
+        """
         return PDG(gains, omega_c=omega_c, **kwargs)
