@@ -194,7 +194,25 @@ def _tune(args):
 
 
 def main(argv=None):
-    """Run the command line with `argv` (default: sys.argv[1:]); return the exit status."""
+    """Run the command line with `argv`; print the result and return the exit status.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after ``prr``, e.g. ``["tune", "--nu", "50"]``; default None reads
+        ``sys.argv[1:]``. Subcommands: ``tune``, ``simulate``, ``figures`` (see the
+        module docstring).
+
+    Returns
+    -------
+    int
+        0 on success; 2 after a usage error or a ValueError (bad input), whose one-line
+        message goes to stderr instead of a traceback.
+
+    Notes
+    -----
+    ``--help`` prints the help and exits through argparse's SystemExit(0).
+    """
     parser = _parser()
     try:
         args = parser.parse_args(argv)
