@@ -63,11 +63,21 @@ def delay_rounding(T=None, sample_time=params.SAMPLE_TIME):
     T : float or sequence of float, optional
         Delays in s (> 0); default the paper's T1, T2.
     sample_time : float
-        Ts in s, > 0.
+        Ts in s, > 0; default `prr.params.SAMPLE_TIME` (1 ms).
 
     Returns
     -------
     list of DelayRounding
+        One per delay, in order; samples = round(T / Ts), halves rounded up.
+
+    Raises
+    ------
+    ValueError
+        If a delay or `sample_time` is not finite and > 0.
+
+    See Also
+    --------
+    sampled_decay_rate : the decay rate with whole-sample delays.
 
     Examples
     --------
@@ -97,7 +107,7 @@ def achieved_decay_rate(kP, kR, T, damping=0.0):
     T : float
         Delay in s, >= 0.
     damping : float
-        The plant's effective viscous damping c in 1/s.
+        The plant's effective viscous damping c in 1/s; default 0.
 
     Returns
     -------
@@ -108,6 +118,11 @@ def achieved_decay_rate(kP, kR, T, damping=0.0):
     ------
     ValueError
         If a parameter is not finite or T < 0.
+
+    See Also
+    --------
+    sampled_decay_rate : the same loop sampled with a zero-order hold.
+    prr.tuning.pr_gains : sigma* of (22), the design value.
 
     Examples
     --------
@@ -134,13 +149,14 @@ def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,
     T : float
         Delay in s, >= 0.
     damping : float
-        Effective viscous damping c in 1/s, >= 0.
+        Effective viscous damping c in 1/s, >= 0; default 0.
     sample_time : float
-        Ts in s, > 0.
+        Ts in s, > 0; default `prr.params.SAMPLE_TIME` (1 ms).
     delay_mode : {"round", "linear"}
-        Whole samples (nearest) or linear interpolation between the two around t_k - T.
+        Whole samples (nearest, default) or linear interpolation between the two around
+        t_k - T.
     computation_delay : int
-        0 or 1 sample between computing w_k and applying it.
+        0 (default) or 1 sample between computing w_k and applying it.
 
     Returns
     -------
@@ -150,7 +166,13 @@ def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,
     Raises
     ------
     ValueError
-        For a parameter out of range.
+        If kP, kR are not finite, T or damping is negative, sample_time is not > 0,
+        delay_mode is unknown or computation_delay is not 0 or 1.
+
+    See Also
+    --------
+    achieved_decay_rate : the continuous-time loop, without sampling.
+    delay_rounding
 
     Examples
     --------
@@ -205,9 +227,9 @@ def peak_decay_rate(t, e, t_min=0.0):
     Parameters
     ----------
     t, e : array_like
-        Times (increasing) and response.
+        Times in s (increasing) and response, 1-D of equal length.
     t_min : float
-        Peaks before t_min are left out (the transient of the faster roots).
+        Peaks before t_min (s) are left out (the transient of the faster roots); default 0.
 
     Returns
     -------
@@ -221,7 +243,7 @@ def peak_decay_rate(t, e, t_min=0.0):
     Raises
     ------
     ValueError
-        If fewer than three peaks lie after t_min.
+        If t and e are not 1-D of equal length, or fewer than three peaks lie after t_min.
 
     Examples
     --------
@@ -250,7 +272,7 @@ def envelope_decay_rate(t, e, lo=1e-2, hi=1e-6):
     Parameters
     ----------
     t, e : array_like
-        Times (increasing) and response, of equal length.
+        Times in s (increasing) and response, 1-D of equal length.
     lo, hi : float
         The band of the fit as fractions of the envelope's start, 0 < hi < lo <= 1.
 
@@ -262,7 +284,8 @@ def envelope_decay_rate(t, e, lo=1e-2, hi=1e-6):
     Raises
     ------
     ValueError
-        If the band holds fewer than 3 samples, or lo, hi are out of range.
+        If t and e are not 1-D of equal length, the band holds fewer than 3 samples, or
+        lo, hi are out of range.
 
     See Also
     --------
