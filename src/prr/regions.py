@@ -89,12 +89,16 @@ class Boundaries:
     Attributes
     ----------
     sigma : float
-        The decay rate.
+        The decay rate in 1/s.
     real : tuple of ndarray
-        ``(kR, T)`` of the real-root boundary (a root at -sigma).
+        ``(kR, T)`` of the real-root boundary (a root at -sigma), kR in 1/s^2, T in s.
     complex : list of tuple of ndarray
         ``(kR, T, omega)`` for each branch k = 0, 1, ... of the complex-crossing curve
-        (roots at -sigma +- j omega).
+        (roots at -sigma +- j omega, omega in rad/s).
+
+    See Also
+    --------
+    boundaries, active_boundaries
     """
 
     sigma: float
@@ -119,11 +123,17 @@ def optimum(kP, damping):
     Returns
     -------
     Optimum
+        sigma* in 1/s, kR* in 1/s^2 and T* in s.
 
     Raises
     ------
     ValueError
         If a parameter is not finite or kP <= d^2 / 4 (no real triple root).
+
+    See Also
+    --------
+    prr.tuning.pr_gains : the same point from nu, delta, kappa.
+    window, picture
 
     Examples
     --------
@@ -150,18 +160,25 @@ def boundaries(kP, damping, sigma, kR_max, T_max, n=400):
     sigma : float
         Decay rate in 1/s, >= 0.
     kR_max, T_max : float
-        The window 0 <= kR <= kR_max, 0 <= T <= T_max, both > 0.
+        The window 0 <= kR <= kR_max (1/s^2), 0 <= T <= T_max (s), both > 0.
     n : int
-        Points per curve, >= 10.
+        Points per curve, >= 10; default 400.
 
     Returns
     -------
     Boundaries
+        The real-root boundary and one complex-crossing curve per branch k that enters
+        the window, NaN outside it.
 
     Raises
     ------
     ValueError
         If a parameter is not finite or out of range.
+
+    See Also
+    --------
+    active_boundaries : the parts that bound the sigma-stable region.
+    picture : the boundaries of Figures 3 and 4 for several sigmas.
 
     Examples
     --------
@@ -209,11 +226,11 @@ def spectral_abscissa_map(kP, damping, kR, T, order=8, progress=False, check=0):
     damping : float
         The damping d in 1/s.
     kR : sequence of float
-        Retarded gains (the columns of the map).
+        Retarded gains in 1/s^2 (the columns of the map).
     T : sequence of float
         Delays in s, >= 0 (the rows of the map).
     order : int
-        Order q of the [q/q] Pade predictor, 2 <= q <= 16.
+        Order q of the [q/q] Pade predictor, 2 <= q <= 16; default 8.
     progress : bool
         Show a progress bar where a person watches (`prr.progressbar.bar`).
     check : int
@@ -223,7 +240,8 @@ def spectral_abscissa_map(kP, damping, kR, T, order=8, progress=False, check=0):
     Returns
     -------
     ndarray, shape (len(T), len(kR))
-        max Re s over the roots at each grid point; -alpha is the decay rate there.
+        alpha = max Re s over the roots at each grid point, in 1/s; -alpha is the decay
+        rate there.
 
     Raises
     ------
@@ -232,6 +250,11 @@ def spectral_abscissa_map(kP, damping, kR, T, order=8, progress=False, check=0):
     RuntimeError
         If a spot-checked point differs from the verified finder by more than
         1e-3 max(1, |alpha|) (more than rounding can do even at a triple root).
+
+    See Also
+    --------
+    pr_spectral_abscissa : the fast path, on points.
+    sigma_stable : the map thresholded at -sigma.
 
     Examples
     --------
@@ -272,13 +295,25 @@ def sigma_stable(kP, damping, sigma, kR, T, **kwargs):
     Parameters
     ----------
     kP, damping, kR, T
-        As in `spectral_abscissa_map`, to which further keywords pass.
+        As in `spectral_abscissa_map`.
     sigma : float
         Decay rate in 1/s.
+    **kwargs
+        Passed to `spectral_abscissa_map` (order, progress, check).
 
     Returns
     -------
     ndarray of bool, shape (len(T), len(kR))
+        True where every root has Re s < -sigma.
+
+    Raises
+    ------
+    ValueError
+        If sigma is not finite, or as `spectral_abscissa_map` raises.
+
+    See Also
+    --------
+    spectral_abscissa_map, boundaries
 
     Examples
     --------
@@ -305,14 +340,20 @@ def pr_spectral_abscissa(kP, damping, kR, T, order=8):
     kP, damping : float
         As in `spectral_abscissa_map`.
     kR, T : ndarray
-        Equal-shaped 1-D arrays of points.
+        Equal-shaped 1-D arrays of points: kR in 1/s^2, T in s (>= 0; T = 0 is solved
+        as the polynomial s^2 + d s + kP - kR). Not validated.
     order : int
-        Pade order q.
+        Pade order q; default 8.
 
     Returns
     -------
     ndarray
-        One spectral abscissa per point.
+        One spectral abscissa per point, in 1/s.
+
+    See Also
+    --------
+    spectral_abscissa_map : the same on a grid, with checks of the arguments.
+    prr.quasipoly.QuasiPolynomial.spectral_abscissa : the verified finder.
     """
     kR = np.asarray(kR, dtype=float)
     T = np.asarray(T, dtype=float)
@@ -438,16 +479,23 @@ def dominance(nu, delta, kappa, rtol=1e-3):
     nu, delta, kappa : float
         Design parameters as in `prr.tuning.pr_gains`.
     rtol : float
-        Disk radius about -sigma* relative to sigma*, in (0, 0.1].
+        Disk radius about -sigma* relative to sigma*, in (0, 0.1]; default 1e-3.
 
     Returns
     -------
     Dominance
+        sigma*, the roots counted in the disk about -sigma* (3 expected) and the roots
+        counted to its right (0 when the triple root is dominant).
 
     Raises
     ------
     ValueError
-        As `prr.tuning.pr_gains`, or if rtol is out of range.
+        As `prr.tuning.pr_gains`, if rtol is out of range, or if nu, delta, kappa are
+        not scalars.
+
+    See Also
+    --------
+    dominance_sweep, optimum
 
     Examples
     --------
@@ -491,13 +539,24 @@ def root_paths(kP, damping, kR, T, n=3):
     kP, damping : float
         As in `boundaries`.
     kR, T : float or sequence of float
-        The path; scalars broadcast against sequences.
+        The path, kR in 1/s^2 and T in s (>= 0); scalars broadcast against sequences.
     n : int
-        Roots per point, counted with multiplicity.
+        Roots per point, counted with multiplicity; default 3.
 
     Returns
     -------
     ndarray of complex, shape (len(path), n)
+        The roots in 1/s at each point, as `prr.quasipoly.QuasiPolynomial.rightmost`
+        orders them.
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not finite, T is negative, or kR and T have different lengths.
+
+    See Also
+    --------
+    pade_roots : the roots of a Pade approximation, for comparison.
 
     Examples
     --------
@@ -523,7 +582,7 @@ def pade_roots(kP, damping, kR, T, order):
     Parameters
     ----------
     kP, damping, kR : float
-        Loop parameters.
+        Loop parameters: kP and kR in 1/s^2, the damping d in 1/s.
     T : float
         Delay in s, > 0.
     order : int
@@ -532,7 +591,17 @@ def pade_roots(kP, damping, kR, T, order):
     Returns
     -------
     ndarray of complex
-        The order + 2 roots, by decreasing real part.
+        The order + 2 roots in 1/s, by decreasing real part.
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not finite, T is not > 0, or order is not an integer in
+        [1, 10].
+
+    See Also
+    --------
+    root_paths : the verified roots of the exact quasi-polynomial.
 
     Examples
     --------
@@ -567,7 +636,16 @@ def dominance_sweep(nu, delta, kappa, progress=False):
     Returns
     -------
     list of tuple
-        ``(nu, delta, kappa, Dominance)`` per valid combination.
+        ``(nu, delta, kappa, Dominance)`` per valid combination, nu varying slowest.
+
+    Raises
+    ------
+    ValueError
+        As `dominance` raises.
+
+    See Also
+    --------
+    dominance
 
     Examples
     --------
@@ -598,12 +676,21 @@ def active_boundaries(kP, damping, b, rtol=1e-6):
     b : Boundaries
         From `boundaries` with the same kP and damping.
     rtol : float
-        Relative tolerance on the spectral abscissa, > 0.
+        Relative tolerance on the spectral abscissa, > 0; default 1e-6.
 
     Returns
     -------
     Boundaries
         The same curves with the points that do not bound the region set to NaN.
+
+    Raises
+    ------
+    ValueError
+        If kP, damping are not finite or rtol is not > 0.
+
+    See Also
+    --------
+    boundaries, boundary_check, picture
 
     Examples
     --------
@@ -654,7 +741,18 @@ def boundary_check(kP, damping, sigma, kR_max, T_max, points=40, step=0.002):
     Returns
     -------
     tuple of int
-        ``(tested, confirmed)``.
+        ``(tested, confirmed)``: points tested and points where the boundary is
+        confirmed; (0, 0) if no active piece is long enough to test.
+
+    Raises
+    ------
+    ValueError
+        If kP <= damping^2 / 4, points or step is out of range, or as `boundaries`
+        raises.
+
+    See Also
+    --------
+    active_boundaries
 
     Examples
     --------
@@ -713,7 +811,12 @@ def window(opt):
     Returns
     -------
     tuple of float
-        ``(U_MAX * kR*, V_MAX * T*)``.
+        ``(U_MAX * kR*, V_MAX * T*)``: kR_max in 1/s^2 and T_max in s.
+
+    Raises
+    ------
+    TypeError
+        If `opt` is not an `Optimum`.
 
     Examples
     --------
@@ -732,17 +835,21 @@ class Picture:
     Attributes
     ----------
     kP, damping : float
-        The loop.
+        The loop: kP in 1/s^2, damping d in 1/s.
     optimum : Optimum
         Its maximal decay point.
     kR_max, T_max : float
-        The window.
+        The window, in 1/s^2 and s (`window`).
     boundaries : list of Boundaries
         One per sigma drawn, clipped to the window.
     active : list of Boundaries or None
         The parts of each that bound the sigma-stable region (`active_boundaries`).
     kR, T, alpha : ndarray or None
         The grid and its spectral abscissa (`spectral_abscissa_map`), if computed.
+
+    See Also
+    --------
+    picture, prr.plots.sigma_regions
     """
 
     kP: float
@@ -771,22 +878,31 @@ def picture(kP, damping, fractions=SIGMA_FRACTIONS, n=400, active=True, grid=0, 
     kP, damping : float
         The loop s^2 + d s + kP - kR e^{-sT}.
     fractions : sequence of float
-        The sigmas drawn, as fractions of sigma* in (0, 1).
+        The sigmas drawn, as fractions of sigma* in (0, 1); default `SIGMA_FRACTIONS`.
     n : int
-        Points per boundary curve (`boundaries`).
+        Points per boundary curve (`boundaries`), >= 10; default 400.
     active : bool
-        Also mark the parts that bound the region (`active_boundaries`).
+        Also mark the parts that bound the region (`active_boundaries`); default True.
     grid : int
-        Points per side of the decay-rate map (0: no map).
+        Points per side of the decay-rate map, >= 0 (default 0: no map).
     check, progress
         As in `spectral_abscissa_map`.
 
     Returns
     -------
     Picture
+        The optimum, the window of `window`, the boundaries per sigma, their active
+        parts (None if not `active`) and the map (None if `grid` is 0).
+
+    Raises
+    ------
+    ValueError
+        If kP <= damping^2 / 4, a fraction is outside (0, 1), or grid is not an integer
+        >= 0.
 
     See Also
     --------
+    boundaries, active_boundaries
     prr.plots.sigma_regions : draws a Picture.
 
     Examples
