@@ -51,9 +51,9 @@ class SigmaDashboard:
     joint : int
         0 or 1: the starting design is the paper's for that joint (`prr.params.PAPER_PR`).
     n_map : int
-        Grid points per axis of the spectral-abscissa map (coarse, for speed).
+        Grid points per axis of the spectral-abscissa map (coarse, for speed); default 36.
     dpi : int
-        Resolution of the image the figure is rendered to.
+        Resolution of the image the figure is rendered to, dots per inch; default 72.
 
     Attributes
     ----------
@@ -64,6 +64,15 @@ class SigmaDashboard:
     figure : prr.plots.SigmaDashboardFigure
         The figure (``figure.figure``), redrawn in place by `update`, in units of the
         optimum so that its axes stay fixed while the sliders move.
+
+    Raises
+    ------
+    ValueError
+        If `joint` is not 0 or 1.
+
+    See Also
+    --------
+    sigma_dashboard, SigmaExplorer, prr.regions.picture
     """
 
     def __init__(self, joint=0, n_map=36, dpi=72):
@@ -91,10 +100,21 @@ class SigmaDashboard:
     def update(self, nu=None, delta=None, kappa=None):
         """Recompute for the slider values (or the given ones) and redraw in place.
 
+        Parameters
+        ----------
+        nu : float, optional
+            Natural frequency nu in rad/s; default the slider's value.
+        delta : float, optional
+            Damping ratio delta; default the slider's value.
+        kappa : float, optional
+            Extra stiffness kappa in 1/s^2; default the slider's value.
+
         Returns
         -------
         prr.regions.Optimum or None
-            None when the parameters admit no real triple root (the figure is kept).
+            sigma* (1/s), kR* (1/s^2), T* (s) of (22)-(25); None when `prr.tuning.pr_gains`
+            refuses the parameters (no real triple root): the figure is kept and the line
+            shows the error.
         """
         nu = self.sliders["nu"].value if nu is None else nu
         delta = self.sliders["delta"].value if delta is None else delta
@@ -130,7 +150,29 @@ class SigmaDashboard:
 
 
 def sigma_dashboard(joint=0, **kwargs):
-    """The `SigmaDashboard` for one joint (display it in a notebook cell)."""
+    """The `SigmaDashboard` for one joint (display it in a notebook cell).
+
+    Parameters
+    ----------
+    joint : int
+        0 or 1; default 0.
+    **kwargs
+        Further arguments of `SigmaDashboard` (n_map, dpi).
+
+    Returns
+    -------
+    SigmaDashboard
+        Already drawn for the paper's design of the joint.
+
+    Raises
+    ------
+    ValueError
+        If `joint` is not 0 or 1.
+
+    See Also
+    --------
+    sigma_explorer : the same picture for a page without a kernel.
+    """
     return SigmaDashboard(joint, **kwargs)
 
 
@@ -167,6 +209,10 @@ class SigmaExplorer:
     ------
     ValueError
         If the joint is not 0 or 1, or a grid point admits no real triple root.
+
+    See Also
+    --------
+    sigma_explorer, SigmaDashboard
     """
 
     def __init__(self, joint=0, grid=None, dpi=72):
@@ -220,7 +266,29 @@ class SigmaExplorer:
 
 
 def sigma_explorer(joint=0, **kwargs):
-    """The `SigmaExplorer` for one joint (display it in a notebook cell)."""
+    """The `SigmaExplorer` for one joint (display it in a notebook cell).
+
+    Parameters
+    ----------
+    joint : int
+        0 or 1; default 0.
+    **kwargs
+        Further arguments of `SigmaExplorer` (grid, dpi).
+
+    Returns
+    -------
+    SigmaExplorer
+        With every picture of the grid computed (this takes a while).
+
+    Raises
+    ------
+    ValueError
+        As `SigmaExplorer` raises.
+
+    See Also
+    --------
+    sigma_dashboard : the same picture, recomputed by a kernel.
+    """
     return SigmaExplorer(joint, **kwargs)
 
 
@@ -244,9 +312,9 @@ class TrackingDashboard:
     Parameters
     ----------
     t_end : float
-        Length of the simulated scenario in s (the paper's is 25 s).
+        Length of the simulated scenario in s, > 0 (default and the paper's: 25 s).
     dpi : int
-        Resolution of the figure.
+        Resolution of the figure, dots per inch; default 72.
 
     Attributes
     ----------
@@ -255,6 +323,15 @@ class TrackingDashboard:
         "nu", "delta", "kappa", "damping" (sliders), "omega_c", "ppr" (drop-downs).
     runs : dict
         "pd" and "pr": the last `prr.simulate.SimulationResult` of each.
+
+    Raises
+    ------
+    ValueError
+        If `t_end` is not > 0.
+
+    See Also
+    --------
+    tracking_dashboard, prr.experiments
     """
 
     def __init__(self, t_end=25.0, dpi=72):
@@ -288,11 +365,35 @@ class TrackingDashboard:
         self.update()
 
     def settings(self):
-        """The current slider values as a dict."""
+        """The current slider values.
+
+        Returns
+        -------
+        dict
+            "nu" (rad/s), "delta", "kappa" (1/s^2), "damping" (1/s), "omega_c" (rad/s or
+            None) and "ppr" (pulses per revolution): the arguments of `simulate`.
+        """
         return {k: s.value for k, s in self.sliders.items()}
 
     def simulate(self, nu, delta, kappa, damping, omega_c, ppr):
         """The PD+G and PR+G runs for these settings, as the dashboard shows them.
+
+        Parameters
+        ----------
+        nu : float
+            nu of joint 1 in rad/s, > 0; joint 2 gets nu * 45 / 50, the paper's ratio.
+            PD+G uses omega0 = nu.
+        delta : float
+            delta of both joints, > 0; PD+G uses zeta = delta.
+        kappa : float
+            kappa of both joints in 1/s^2.
+        damping : float
+            Effective viscous damping c of the plant in 1/s, >= 0: d_i = c M_ii at
+            q2 = pi/2.
+        omega_c : float or None
+            Cut-off of PD+G's dirty derivative in rad/s; None for no filter.
+        ppr : int
+            Encoder pulses per revolution, > 0 (x4 decoding).
 
         Returns
         -------
@@ -303,6 +404,8 @@ class TrackingDashboard:
         ------
         ValueError
             If the settings admit no gains (see `prr.tuning.pr_gains`).
+        prr.simulate.DivergenceError
+            If a run leaves the simulation's bounds.
         """
         ratio = np.array(params.PAPER_PR.nu) / params.PAPER_PR.nu[0]
         nus = nu * ratio
@@ -317,6 +420,11 @@ class TrackingDashboard:
 
     def update(self, **settings):
         """Simulate for the slider values (or the given ones) and redraw in place.
+
+        Parameters
+        ----------
+        **settings
+            Values that replace the sliders', by the names of `settings`.
 
         Returns
         -------
@@ -350,5 +458,21 @@ class TrackingDashboard:
 
 
 def tracking_dashboard(**kwargs):
-    """The `TrackingDashboard` (display it in a notebook cell)."""
+    """The `TrackingDashboard` (display it in a notebook cell).
+
+    Parameters
+    ----------
+    **kwargs
+        Arguments of `TrackingDashboard` (t_end, dpi).
+
+    Returns
+    -------
+    TrackingDashboard
+        With both runs of the paper's design already simulated and drawn.
+
+    Raises
+    ------
+    ValueError
+        If `t_end` is not > 0.
+    """
     return TrackingDashboard(**kwargs)
