@@ -163,7 +163,8 @@ class TwoLinkArm:
 
         See Also
         --------
-        mass_entries, mass_times : the same entries on scalars, for the simulation loop.
+        mass_entries : the same entries on scalars, for the simulation loop.
+        mass_times
         """
         q = validate.joint_array("q", q)
         m11, m12, m22 = mass_entries(self._k, q[..., 1], ARRAY)

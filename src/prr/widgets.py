@@ -331,7 +331,7 @@ class TrackingDashboard:
 
     See Also
     --------
-    tracking_dashboard, prr.experiments
+    tracking_dashboard, prr.hardware.Bench.paper
     """
 
     def __init__(self, t_end=25.0, dpi=72):
