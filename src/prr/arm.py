@@ -58,6 +58,16 @@ class TwoLinkArm:
     D : sequence of 2 float
         Diagonal of the viscous friction matrix D in N m s/rad, >= 0.
 
+    Raises
+    ------
+    ValueError
+        If a mass, length or inertia of `params` is not > 0, l1, l2 or g is negative, or
+        `D` is not two values >= 0.
+
+    See Also
+    --------
+    prr.params.ArmParameters, lagrangian_model
+
     Notes
     -----
     Source: Table 1 and Section IV-A of the paper; I2 is read in kg m^2 (the printed
@@ -722,8 +732,8 @@ def coriolis_times(k, q2, dq1, dq2, m=SCALAR):
 def inverse_dynamics(k, q1, q2, u1, u2, m=SCALAR):
     """M(q) u + G(q): the torque (11) of the computed-torque controllers.
 
-    The outer-loop acceleration u is qdd* - u of (11), e.g. the bracket of (16) or (29);
-    the Coriolis terms are left to the feedback, as in (11).
+    Here u stands for the whole acceleration ddq* - u of (11), e.g. the bracket of (16)
+    or of (29); the Coriolis terms are left to the feedback, as in (11).
 
     Parameters
     ----------
@@ -732,7 +742,7 @@ def inverse_dynamics(k, q1, q2, u1, u2, m=SCALAR):
     q1, q2 : float or ndarray
         Joint angles in rad.
     u1, u2 : float or ndarray
-        Outer-loop acceleration in rad/s^2.
+        Commanded joint acceleration in rad/s^2.
     m : types.SimpleNamespace
         `SCALAR` (default) for floats, `ARRAY` for numpy arrays.
 

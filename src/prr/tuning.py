@@ -88,8 +88,8 @@ def pr_gains(nu, delta, kappa):
     ------
     ValueError
         If an argument is non-finite, of the wrong shape or outside its range; the
-        message names the parameter and the range. Also if kappa is so large that
-        kR of (25) underflows to 0.
+        message names the parameter and the range. Also if kappa is so close to its
+        bound that sigma* T is huge and kR of (25) underflows to 0.
 
     See Also
     --------
