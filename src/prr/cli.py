@@ -207,10 +207,25 @@ def _tune(args):
 
 
 def main(argv=None):
-    """Run the command line with `argv` (default: sys.argv[1:]); return the exit status.
+    """Run the command line with `argv`; print the result and return the exit status.
 
-    Exit status 0 on success, 2 on bad input or an output that cannot be written (one
-    line on stderr, no traceback), 130 when interrupted by Ctrl-C (no file half written).
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after ``prr``, e.g. ``["tune", "--nu", "50"]``; default None reads
+        ``sys.argv[1:]``. Subcommands: ``tune``, ``simulate``, ``figures`` (see the
+        module docstring).
+
+    Returns
+    -------
+    int
+        0 on success; 2 after a usage error, a ValueError (bad input) or an OSError (an
+        output that cannot be written), whose one-line message goes to stderr instead of
+        a traceback; 130 when interrupted by Ctrl-C (no file is left half written).
+
+    Notes
+    -----
+    ``--help`` prints the help and exits through argparse's SystemExit(0).
     """
     parser = _parser()
     args = None
