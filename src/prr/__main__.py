@@ -1,6 +1,22 @@
-"""`python -m prr` runs the command line of `prr.cli`."""
+"""`python -m prr` and the `prr` command: the command line of `prr.cli`."""
 import sys
 
-from .cli import main
 
-sys.exit(main())
+def entry():
+    """Run `prr.cli.main`; Ctrl-C while the package loads is an interrupt too (exit 130).
+
+    Returns
+    -------
+    int
+        The exit status.
+    """
+    try:
+        from .cli import main      # deferred on purpose: loading matplotlib takes a while
+    except KeyboardInterrupt:
+        print("prr: interrupted", file=sys.stderr)
+        return 130
+    return main()
+
+
+if __name__ == "__main__":
+    sys.exit(entry())

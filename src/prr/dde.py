@@ -116,7 +116,7 @@ def solve_dde(f, history, delays, t_end, rtol=1e-9, atol=1e-12, max_step=np.inf)
     delays = np.atleast_1d(validate.positive("delays", delays))
     t_end = float(validate.positive("t_end", t_end))
     step = float(delays.min())
-    validate.limit("delays", t_end / step, MAX_INTERVALS, "intervals of the method of steps",
+    validate.limit("t_end / delays", t_end / step, MAX_INTERVALS, "intervals of the method of steps",
                    "prr.dde.MAX_INTERVALS")
     x0 = np.atleast_1d(np.asarray(history(0.0), dtype=float))
     pieces, ts, xs = [], [np.array([0.0])], [x0[None, :]]

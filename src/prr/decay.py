@@ -29,6 +29,9 @@ from scipy.signal import find_peaks
 from . import params, tuning, validate
 from .quasipoly import QuasiPolynomial
 
+MAX_SAMPLE_TIME = 1.0
+"""Longest sample time in s `sampled_decay_rate` accepts (the bench's is 1 ms)."""
+
 MAX_SAMPLED_ORDER = 1500
 """Most states (T / Ts + 3) of the sampled loop whose eigenvalues `sampled_decay_rate`
 computes: a few seconds here; the cost grows as the cube."""
@@ -189,6 +192,9 @@ def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,
     T = float(validate.nonnegative("T", T))
     c = float(validate.nonnegative("damping", damping))
     Ts = float(validate.positive("sample_time", sample_time))
+    if Ts > MAX_SAMPLE_TIME:
+        raise ValueError(f"sample_time must be <= {MAX_SAMPLE_TIME:g} s (a sampled loop of "
+                         f"this kind has no meaning beyond), got {Ts:g}")
     validate.choice("delay_mode", delay_mode, ("round", "linear"))
     computation_delay = validate.integer("computation_delay", computation_delay, low=0, high=1)
     ratio = T / Ts

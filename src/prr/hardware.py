@@ -79,6 +79,10 @@ def quantize(q, resolution):
     2.0
     """
     r = float(validate.positive("resolution", resolution))
+    with np.errstate(over="ignore"):
+        counts = np.divide(validate.finite("q", q), r)
+    if not np.all(np.isfinite(counts)):
+        raise ValueError(f"resolution {r:g} rad is too small to count q in (q / resolution overflows)")
     if np.ndim(q) == 0:
         return math.floor(q / r + 0.5) * r
     return np.floor(np.asarray(q, dtype=float) / r + 0.5) * r

@@ -25,8 +25,8 @@ is noise and the loop's reaction to it."""
 
 
 def _arrays(t, e):
-    t = np.asarray(t, dtype=float)
-    e = np.asarray(e, dtype=float)
+    t = validate.finite("t", t)
+    e = validate.finite("e", e)
     if t.ndim != 1 or t.size < 2 or np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
         raise ValueError("t must be a 1-D increasing sequence of at least 2 finite times")
     if e.shape[0] != t.size or not np.all(np.isfinite(e)):

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 __all__ = ["finite", "real", "positive", "nonnegative", "check", "integer", "flag", "choice",
-           "limit", "finite_result", "joint_array", "joint_pair", "broadcast_joints", "show"]
+           "limit", "joint_array", "joint_pair", "broadcast_joints", "show"]
 
 
 def finite(name, value):
@@ -52,6 +52,8 @@ def finite(name, value):
         return np.array(value)
     if isinstance(value, (bool, np.bool_, str, bytes)):
         raise ValueError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+    if isinstance(value, (list, tuple)) and any(isinstance(v, _NOT_REAL) for v in _items(value)):
+        raise ValueError(f"{name} must hold real numbers only, got {value!r}"[:300])
     try:
         raw = np.asarray(value)
     except (TypeError, ValueError):
@@ -64,6 +66,18 @@ def finite(name, value):
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must be finite, got {show(array)}")
     return array
+
+
+_NOT_REAL = (bool, np.bool_, str, bytes, complex)
+
+
+def _items(value):
+    """The entries of nested lists and tuples (numpy would turn True into 1.0)."""
+    for v in value:
+        if isinstance(v, (list, tuple)):
+            yield from _items(v)
+        else:
+            yield v
 
 
 def integer(name, value, low=None, high=None):
@@ -186,32 +200,6 @@ def limit(name, estimate, bound, what, constant):
     if not (estimate <= bound):
         raise ValueError(f"{name} asks for about {estimate:.3g} {what}, more than the limit {bound:.3g} "
                          f"({constant}; raise it on purpose if you mean it)")
-
-
-def finite_result(name, value):
-    """`value` if every entry is finite, else ValueError: a result that overflowed.
-
-    Parameters
-    ----------
-    name : str
-        The result's name, for the error message.
-    value : float or array_like
-        The computed result.
-
-    Returns
-    -------
-    float or array_like
-        `value`, unchanged.
-
-    Raises
-    ------
-    ValueError
-        If an entry is NaN or infinite.
-    """
-    array = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} is not finite ({show(array)}): the inputs are too large for it")
-    return value
 
 
 def real(name, value):
