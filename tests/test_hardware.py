@@ -9,6 +9,7 @@ from prr import decay, error_dynamics, experiments, hardware, params, tuning
 from prr.control import PRG
 from prr.hardware import Actuator, Bench, EncoderReading, Friction
 from prr.simulate import simulate
+from prr.trajectory import Rest
 
 RES = params.ENCODER.resolution
 LIMITS = np.array(params.ACTUATORS.tau_max)
@@ -155,11 +156,6 @@ def test_loop_damping_adds_c_edot_to_each_joint_and_is_called_with_q():
     np.testing.assert_allclose(f(*dq, *q), arm.M(q) @ (np.array([70.0, 63.0]) * dq))
     # on the arm at rest, the measured decay rate follows the sampled loop's roots
     g = tuning.paper_pr_gains()
-
-    class Rest:
-        def at(self, t):
-            return (0.0,) * 6
-
     run = simulate(PRG(delay_mode="linear", reference=Rest()), t_end=0.6, q0=(0.01, 0.01),
                    friction=hardware.LoopDamping(0.5 * np.asarray(g.damping)))
     env = np.maximum.accumulate(np.abs(run.e[:, 0])[::-1])[::-1]

@@ -7,6 +7,10 @@
   discretization of the loop held over each sample (zero-order hold) with whole-sample
   or interpolated delays and an optional computation delay;
 * from the delays the bench can realize: `delay_rounding`, T of (39) in whole samples;
+* all of these for one loop at once: `loop_rates` (continuous with exact and rounded
+  delay, sampled with interpolated and rounded delay), `rate_curves` (the same against
+  the plant's damping), `rightmost_mode` (the slowest root's rate and frequency) and
+  `damping_for_rate` (the damping a given decay rate needs);
 * from a response: `peak_decay_rate` (a line through log|e| at its peaks) and
   `envelope_decay_rate` (a line through the log of the running maximum of the tail).
 
@@ -24,12 +28,14 @@ import math
 
 import numpy as np
 from scipy.linalg import expm
+from scipy.optimize import brentq
 
 from . import params, tuning, validate
 from .quasipoly import QuasiPolynomial
 
 __all__ = ["DelayRounding", "delay_rounding", "achieved_decay_rate", "sampled_decay_rate",
-           "peak_decay_rate", "envelope_decay_rate"]
+           "peak_decay_rate", "envelope_decay_rate", "LoopRates", "loop_rates", "rate_curves",
+           "rightmost_mode", "damping_for_rate"]
 
 
 @dataclass(frozen=True)
@@ -283,3 +289,195 @@ def envelope_decay_rate(t, e, lo=1e-2, hi=1e-6):
         raise ValueError(f"the envelope holds {band.sum()} samples between {hi:g} and {lo:g} "
                          "of its start; at least 3 are needed (a longer or faster-decaying response)")
     return float(-np.polyfit(t[band], np.log(env[band]), 1)[0])
+
+
+@dataclass(frozen=True)
+class LoopRates:
+    """Decay rates in 1/s of one PR+G loop s^2 + c s + kP - kR e^{-sT}, four ways.
+
+    Attributes
+    ----------
+    continuous : float
+        From the rightmost root, delay T (`achieved_decay_rate`).
+    continuous_rounded : float
+        The same with T rounded to whole samples (`delay_rounding`).
+    sampled_linear : float
+        Sampled with zero-order hold, delay interpolated (`sampled_decay_rate`).
+    sampled_round : float
+        Sampled with zero-order hold, delay in whole samples: the bench's loop.
+    """
+
+    continuous: float
+    continuous_rounded: float
+    sampled_linear: float
+    sampled_round: float
+
+
+def loop_rates(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME):
+    """The decay rates of one loop with exact, rounded, interpolated and whole-sample delays.
+
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2.
+    T : float
+        Delay in s, > 0.
+    damping : float
+        The plant's effective viscous damping c in 1/s, >= 0.
+    sample_time : float
+        Ts in s, > 0.
+
+    Returns
+    -------
+    LoopRates
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range.
+
+    See Also
+    --------
+    achieved_decay_rate, sampled_decay_rate, delay_rounding : the estimators it calls.
+
+    Examples
+    --------
+    >>> g = tuning.pr_gains(50, 0.7, 196)
+    >>> r = loop_rates(g.kP, g.kR, g.T, g.damping, 1e-3)
+    >>> round(r.continuous, 3), round(r.sampled_linear, 2), round(r.sampled_round, 2)
+    (73.354, 69.95, 69.2)
+    """
+    T = float(validate.positive("T", T))
+    c = float(validate.nonnegative("damping", damping))
+    Ts = float(validate.positive("sample_time", sample_time))
+    T_rounded = delay_rounding(T, Ts)[0].T_rounded
+    return LoopRates(achieved_decay_rate(kP, kR, T, c), achieved_decay_rate(kP, kR, T_rounded, c),
+                     sampled_decay_rate(kP, kR, T, c, Ts, "linear"),
+                     sampled_decay_rate(kP, kR, T, c, Ts, "round"))
+
+
+def rate_curves(kP, kR, T, damping, sample_time=params.SAMPLE_TIME):
+    """Decay rate against the plant's damping: continuous, and sampled with the delay
+    interpolated and rounded, one curve each over the dampings `damping`.
+
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2.
+    T : float
+        Delay in s, > 0.
+    damping : array_like
+        Dampings c in 1/s, each >= 0.
+    sample_time : float
+        Ts in s, > 0.
+
+    Returns
+    -------
+    dict of str to ndarray
+        A label naming the estimator -> decay rates in 1/s, one per damping.
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range.
+
+    See Also
+    --------
+    loop_rates : the rates at one damping.
+
+    Examples
+    --------
+    >>> g = tuning.pr_gains(50, 0.7, 196)
+    >>> curves = rate_curves(g.kP, g.kR, g.T, [0.0, g.damping], 1e-3)
+    >>> [round(float(x), 2) for x in curves["continuous (rightmost root)"]]
+    [4.67, 73.35]
+    """
+    c = np.atleast_1d(validate.nonnegative("damping", damping))
+    Ts = float(validate.positive("sample_time", sample_time))
+    rates = [loop_rates(kP, kR, T, x, Ts) for x in c]
+    ms = f"{1e3 * Ts:g} ms"
+    return {"continuous (rightmost root)": np.array([r.continuous for r in rates]),
+            f"sampled {ms}, delay interpolated": np.array([r.sampled_linear for r in rates]),
+            f"sampled {ms}, delay rounded (bench)": np.array([r.sampled_round for r in rates])}
+
+
+def rightmost_mode(kP, kR, T, damping=0.0):
+    """The slowest mode of s^2 + c s + kP - kR e^{-sT}: its decay rate and frequency.
+
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2.
+    T : float
+        Delay in s, >= 0.
+    damping : float
+        Effective viscous damping c in 1/s.
+
+    Returns
+    -------
+    rate : float
+        Minus the real part of the rightmost root, 1/s.
+    frequency : float
+        Its imaginary part over 2 pi, Hz (0 for a real root).
+
+    See Also
+    --------
+    achieved_decay_rate : the rate alone, from the spectral abscissa.
+
+    Examples
+    --------
+    >>> g = tuning.pr_gains(50, 0.7, 196)
+    >>> [round(x, 2) for x in rightmost_mode(g.kP, g.kR, g.T)]
+    [4.67, 8.12]
+    """
+    damping = float(validate.real("damping", damping))
+    root = QuasiPolynomial.pr(kP, kR, T, damping).rightmost(1)[0]
+    return float(-root.real), float(abs(root.imag) / (2 * math.pi))
+
+
+def damping_for_rate(kP, kR, T, rate, c_max):
+    """The damping c in [0, c_max] at which the continuous loop decays at `rate`.
+
+    Solves achieved_decay_rate(kP, kR, T, c) = rate by Brent's method.
+
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2.
+    T : float
+        Delay in s, >= 0.
+    rate : float
+        The decay rate sought, 1/s, > 0.
+    c_max : float
+        Upper end of the search, 1/s, > 0 (e.g. the design damping 2 delta nu).
+
+    Returns
+    -------
+    float
+        c in 1/s.
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range, or if the rate is not crossed on [0, c_max].
+
+    See Also
+    --------
+    achieved_decay_rate : the rate at one damping.
+
+    Examples
+    --------
+    >>> g = tuning.pr_gains(50, 0.7, 196)
+    >>> c = damping_for_rate(g.kP, g.kR, g.T, g.sigma / 2, g.damping)
+    >>> round(abs(achieved_decay_rate(g.kP, g.kR, g.T, c) - g.sigma / 2), 6)
+    0.0
+    """
+    rate = float(validate.positive("rate", rate))
+    c_max = float(validate.positive("c_max", c_max))
+
+    def gap(c):
+        return achieved_decay_rate(kP, kR, T, c) - rate
+
+    if gap(0.0) * gap(c_max) > 0:
+        raise ValueError(f"rate = {rate:g} 1/s is not reached between c = 0 and c_max = {c_max:g}")
+    return float(brentq(gap, 0.0, c_max))

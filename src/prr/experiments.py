@@ -3,7 +3,13 @@ comparison, run on a `prr.hardware.Bench`.
 
 `run` simulates one controller or a batch on a bench (its effects plugged into
 `prr.simulate`); `comparison` runs the four settings of Section V (PD+G with
-omega_c = 300, 100 and no filter; PR+G) over the paper's 25 s scenario.
+omega_c = 300, 100 and no filter; PR+G) over the paper's 25 s scenario, and
+`comparison_claims` computes the numbers that check the paper's claims about it.
+
+The sweeps of the chapters on the bench: `effects_one_at_a_time` (each effect of
+`bench_effects` alone) with `largest_change`; `mass_scaling` (a wrong model);
+`encoder_sweep` (the encoder's resolution); `damping_decay` (the free decay of the arm
+at rest against the plant's damping).
 
 References
 ----------
@@ -17,12 +23,20 @@ Examples
 >>> bool(np.all(np.abs(out.tau) <= np.array([4.412, 0.294])))
 True
 """
+from dataclasses import dataclass
+
 import numpy as np
 
-from .hardware import Bench
+from . import decay, hardware, metrics, params, tuning, validate
+from .arm import TwoLinkArm
+from .control import PRG
+from .hardware import Bench, LoopDamping
 from .simulate import simulate, simulate_batch
+from .trajectory import Rest
 
-__all__ = ["SETTINGS", "run", "comparison"]
+__all__ = ["SETTINGS", "run", "comparison", "ComparisonClaims", "comparison_claims", "bench_effects",
+           "effects_one_at_a_time", "largest_change", "mass_scaling", "encoder_sweep",
+           "DampingDecay", "damping_decay"]
 
 SETTINGS = (("PD+G, wc = 300", "pd", 300.0), ("PD+G, wc = 100", "pd", 100.0),
             ("PD+G, no filter", "pd", None), ("PR+G", "pr", None))
@@ -102,3 +116,338 @@ def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
             raise ValueError(f"controller kind must be 'pd' or 'pr', got {kind!r}")
     runs = run(bench, controllers, t_end)
     return dict(zip([s[0] for s in settings], runs))
+
+
+def _runs_dict(runs):
+    if not isinstance(runs, dict) or not runs:
+        raise ValueError("runs must be a non-empty dict of label -> run")
+    return runs
+
+
+@dataclass(frozen=True)
+class ComparisonClaims:
+    """The numbers that check the paper's claims about a comparison, per setting.
+
+    Every entry maps a setting's label to an array with one value per joint.
+
+    Attributes
+    ----------
+    summaries : dict of str to dict
+        `prr.metrics.summary` of each run.
+    power_ratio : dict of str to ndarray
+        Torque power above `f_high` of each PD+G setting over that of PR+G.
+    low_share : dict of str to ndarray
+        Share of the torque's variance below `f_high`, 0 to 1.
+    plateau : dict of str to ndarray
+        Median torque PSD from 100 Hz to the Nyquist frequency, N^2 m^2 / Hz.
+    ripple : dict of str to ndarray
+        RMS of the tracking error above 5 Hz, rad.
+    """
+
+    summaries: dict
+    power_ratio: dict
+    low_share: dict
+    plateau: dict
+    ripple: dict
+
+
+def comparison_claims(runs, pr="PR+G", f_high=metrics.HIGH_FREQUENCY, f_plateau=100.0,
+                      f_ripple=5.0):
+    """The claim quantities of Section V's comparison, from its runs.
+
+    Parameters
+    ----------
+    runs : dict of str to prr.simulate.SimulationResult
+        As returned by `comparison`.
+    pr : str
+        The label of the PR+G run; the other runs are the PD+G settings.
+    f_high : float
+        Hz: the torque power above it is the noise (`prr.metrics.summary`).
+    f_plateau : float
+        Hz: the PSD's plateau is its median from here up, > 0.
+    f_ripple : float
+        Hz: the ripple is the error's RMS above it, > 0.
+
+    Returns
+    -------
+    ComparisonClaims
+
+    Raises
+    ------
+    ValueError
+        If `runs` is not a dict holding `pr`, or a frequency is out of range.
+
+    See Also
+    --------
+    comparison : the runs.
+
+    Examples
+    --------
+    >>> claims = comparison_claims(comparison(t_end=1.2))
+    >>> list(claims.power_ratio)
+    ['PD+G, wc = 300', 'PD+G, wc = 100', 'PD+G, no filter']
+    """
+    runs = _runs_dict(runs)
+    if pr not in runs:
+        raise ValueError(f"pr must be a label of runs, got {pr!r}")
+    f_high = float(validate.nonnegative("f_high", f_high))
+    f_plateau = float(validate.positive("f_plateau", f_plateau))
+    f_ripple = float(validate.positive("f_ripple", f_ripple))
+    summaries = metrics.summaries(runs, f_high=f_high)
+    power = {k: np.array(s["power_above"]) for k, s in summaries.items()}
+    low, plateau, ripple = {}, {}, {}
+    for k, one in runs.items():
+        Ts = one.t[1] - one.t[0]
+        low[k] = 1 - power[k] / np.var(one.tau, axis=0)
+        f, p = metrics.spectrum(one.tau, Ts)
+        plateau[k] = np.median(p[f >= f_plateau], axis=0)
+        f, p = metrics.spectrum(one.e, Ts)
+        ripple[k] = np.sqrt(metrics.band_power(f, p, f_ripple))
+    ratio = {k: power[k] / power[pr] for k in runs if k != pr}
+    return ComparisonClaims(summaries, ratio, low, plateau, ripple)
+
+
+def bench_effects():
+    """The bench's effects one at a time, then all of them: name -> `prr.hardware.Bench`.
+
+    Returns
+    -------
+    dict of str to Bench
+        ``ideal``, ``encoder``, ``noise``, ``saturation``, ``rounded delays``,
+        ``friction``, ``computation delay`` (each alone, at the values of
+        `Bench.paper()`), then all of them, without and with the computation delay.
+
+    See Also
+    --------
+    effects_one_at_a_time : runs them.
+
+    Examples
+    --------
+    >>> list(bench_effects())[:3]
+    ['ideal', 'encoder', 'noise']
+    """
+    paper = Bench.paper()
+    return {
+        "ideal": Bench(),
+        "encoder": Bench(encoder=paper.encoder),
+        "noise": Bench(noise=paper.noise),
+        "saturation": Bench(saturation=paper.saturation),
+        "rounded delays": Bench(round_delays=True),
+        "friction": Bench(viscous=paper.viscous, coulomb=paper.coulomb),
+        "computation delay": Bench(computation_delay=1),
+        "all (`Bench.paper()`)": paper,
+        "all + computation delay": Bench.paper(computation_delay=1),
+    }
+
+
+def effects_one_at_a_time(t_end=25.0, settings=(SETTINGS[0], SETTINGS[3])):
+    """Run the comparison on each bench of `bench_effects`.
+
+    Parameters
+    ----------
+    t_end : float
+        Length of each run in s, > 0.
+    settings : sequence of (label, kind, omega_c)
+        Default PD+G with omega_c = 300 and PR+G.
+
+    Returns
+    -------
+    dict of str to (dict of str to prr.simulate.SimulationResult)
+        Effect -> label -> run.
+
+    See Also
+    --------
+    bench_effects : the benches; largest_change : what an effect changes.
+
+    Examples
+    --------
+    >>> runs = effects_one_at_a_time(t_end=0.2)
+    >>> len(runs), list(runs["encoder"])
+    (9, ['PD+G, wc = 300', 'PR+G'])
+    """
+    t_end = float(validate.positive("t_end", t_end))
+    return {name: comparison(bench, t_end, settings) for name, bench in bench_effects().items()}
+
+
+def largest_change(summaries, effects, measure="peak_error", reference="ideal"):
+    """The largest change of a measure that any of `effects` makes, over settings and joints.
+
+    Parameters
+    ----------
+    summaries : dict of str to (dict of str to summary)
+        Effect -> label -> `prr.metrics.summary`, e.g. of `effects_one_at_a_time`.
+    effects : sequence of str
+        The effects compared with `reference`.
+    measure : str
+        A key of the summary.
+    reference : str
+        The effect they are compared with.
+
+    Returns
+    -------
+    float
+        max |measure(effect) - measure(reference)|, in the measure's unit.
+
+    Raises
+    ------
+    ValueError
+        If an effect or the reference is not in `summaries`, or `effects` is empty.
+
+    Examples
+    --------
+    >>> s = {"ideal": {"PR+G": {"peak_error": [1.0, 2.0]}},
+    ...      "a": {"PR+G": {"peak_error": [1.5, 2.0]}}}
+    >>> largest_change(s, ["a"])
+    0.5
+    """
+    missing = [e for e in (*effects, reference) if e not in summaries]
+    if missing or not effects:
+        raise ValueError(f"effects must be a non-empty list of keys of summaries; missing {missing}")
+    ref = summaries[reference]
+    return float(max(abs(a - b) for e in effects for label, s in summaries[e].items()
+                     for a, b in zip(s[measure], ref[label][measure])))
+
+
+def mass_scaling(factors=(0.8, 1.0, 1.2), t_end=25.0, settings=SETTINGS):
+    """The comparison on the full bench with the controllers' model masses scaled.
+
+    Parameters
+    ----------
+    factors : sequence of float
+        Mass factors of the model (`prr.arm.TwoLinkArm.scaled`), each > 0.
+    t_end : float
+        Length of each run in s, > 0.
+    settings : sequence of (label, kind, omega_c)
+
+    Returns
+    -------
+    dict of float to (dict of str to prr.simulate.SimulationResult)
+        Factor -> label -> run.
+
+    See Also
+    --------
+    comparison : one factor.
+
+    Examples
+    --------
+    >>> runs = mass_scaling((0.8, 1.2), t_end=0.2, settings=SETTINGS[3:])
+    >>> list(runs), list(runs[0.8])
+    ([0.8, 1.2], ['PR+G'])
+    """
+    factors = [float(f) for f in np.atleast_1d(validate.positive("factors", factors))]
+    t_end = float(validate.positive("t_end", t_end))
+    arm = TwoLinkArm()
+    return {f: comparison(Bench.paper(), t_end, settings, model=arm.scaled(f)) for f in factors}
+
+
+def encoder_sweep(ppr=(75, 300, 1200, 4800, 19200), t_end=25.0, settings=SETTINGS):
+    """The comparison on the full bench with encoders of other resolutions.
+
+    Each encoder counts with x4 decoding, and the noise stays `hardware.BENCH_NOISE_COUNTS`
+    of its count.
+
+    Parameters
+    ----------
+    ppr : sequence of int
+        Pulses per revolution, each >= 1.
+    t_end : float
+        Length of each run in s, > 0.
+    settings : sequence of (label, kind, omega_c)
+
+    Returns
+    -------
+    dict of int to (dict of str to prr.simulate.SimulationResult)
+        Pulses per revolution -> label -> run.
+
+    See Also
+    --------
+    comparison : one encoder.
+
+    Examples
+    --------
+    >>> runs = encoder_sweep((300, 1200), t_end=0.2, settings=SETTINGS[3:])
+    >>> [r["PR+G"].settings["bench"].encoder.counts_per_rev for r in runs.values()]
+    [1200, 4800]
+    """
+    ppr = [int(n) for n in np.atleast_1d(validate.positive("ppr", ppr))]
+    t_end = float(validate.positive("t_end", t_end))
+    out = {}
+    for n in ppr:
+        encoder = params.Encoder(ppr=n, decoding=4)
+        bench = Bench.paper(encoder=encoder, noise=hardware.BENCH_NOISE_COUNTS * encoder.resolution)
+        out[n] = comparison(bench, t_end, settings)
+    return out
+
+
+@dataclass(frozen=True)
+class DampingDecay:
+    """The free decay of the arm at rest under PR+G, for several plant dampings.
+
+    Attributes
+    ----------
+    fractions : ndarray, shape (m,)
+        The dampings as fractions of the design's 2 delta nu.
+    damping : ndarray, shape (m, 2)
+        The dampings c per joint, 1/s.
+    t : ndarray, shape (n,)
+        Times, s.
+    e : ndarray, shape (m, n, 2)
+        The error of each run, rad.
+    simulated : ndarray, shape (m, 2)
+        Decay rates fitted to the runs (`prr.decay.envelope_decay_rate`), 1/s.
+    predicted : ndarray, shape (m, 2)
+        Decay rates of the sampled loop from its roots, delays interpolated
+        (`prr.decay.sampled_decay_rate`), 1/s.
+    """
+
+    fractions: np.ndarray
+    damping: np.ndarray
+    t: np.ndarray
+    e: np.ndarray
+    simulated: np.ndarray
+    predicted: np.ndarray
+
+
+def damping_decay(fractions=(0.0, 0.25, 0.5, 0.75, 1.0), e0=0.01, t_end=3.0):
+    """The arm hanging at rest (`prr.trajectory.Rest`), started `e0` off on both joints,
+    under PR+G (paper's gains, ideal bench, delays interpolated) with the plant damping
+    M(q) diag(c) dq (`prr.hardware.LoopDamping`), c = fraction x 2 delta nu.
+
+    Parameters
+    ----------
+    fractions : sequence of float
+        Dampings as fractions of the design's, each >= 0.
+    e0 : float
+        The initial error of both joints, rad, > 0.
+    t_end : float
+        Length of each run in s, > 0.
+
+    Returns
+    -------
+    DampingDecay
+
+    See Also
+    --------
+    prr.decay.envelope_decay_rate, prr.decay.sampled_decay_rate
+
+    Examples
+    --------
+    >>> d = damping_decay((1.0,), t_end=0.6)
+    >>> bool(abs(d.simulated[0, 0] / d.predicted[0, 0] - 1) < 0.05)
+    True
+    """
+    fractions = np.atleast_1d(validate.nonnegative("fractions", fractions))
+    e0 = float(validate.positive("e0", e0))
+    t_end = float(validate.positive("t_end", t_end))
+    g = tuning.paper_pr_gains()
+    damping = np.outer(fractions, g.damping)
+    errors, simulated, predicted = [], [], []
+    for c in damping:
+        one = simulate(PRG(delay_mode="linear", reference=Rest()), t_end=t_end, q0=(e0, e0),
+                       friction=LoopDamping(c))
+        errors.append(one.e)
+        simulated.append([decay.envelope_decay_rate(one.t, one.e[:, j]) for j in range(2)])
+        predicted.append([decay.sampled_decay_rate(g.kP[j], g.kR[j], g.T[j], c[j],
+                                                   params.SAMPLE_TIME, "linear") for j in range(2)])
+    return DampingDecay(fractions, damping, one.t, np.array(errors), np.array(simulated),
+                        np.array(predicted))

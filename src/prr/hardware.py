@@ -35,9 +35,10 @@ import numpy as np
 from . import params, validate
 from .arm import TwoLinkArm
 from .control import PDG, PRG
+from .trajectory import PAPER_DURATION, PaperTrajectory
 
 __all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "quantize",
-           "BENCH_FRICTION", "BENCH_NOISE_COUNTS"]
+           "effective_damping", "BENCH_FRICTION", "BENCH_NOISE_COUNTS"]
 
 BENCH_FRICTION = {"viscous": (0.02, 0.002), "coulomb": (0.044, 0.0029)}
 """Friction of the bench when switched on, per joint: viscous in N m s/rad, Coulomb in N m.
@@ -349,3 +350,43 @@ class Bench:
     def pd(self, omega_c=params.PAPER_CUTOFF, gains=None, **kwargs):
         """A `prr.control.PDG` with the cut-off `omega_c` (None: no filter)."""
         return PDG(gains, omega_c=omega_c, **kwargs)
+
+
+def effective_damping(viscous=BENCH_FRICTION["viscous"], arm=None, reference=None,
+                      t_end=PAPER_DURATION, step=0.01):
+    """The damping c_i = d_i / M_ii(q*) that a viscous friction d adds to the error
+    dynamics of each joint, averaged along the reference.
+
+    Parameters
+    ----------
+    viscous : sequence of 2 float
+        d_i in N m s/rad, >= 0; default the bench's (`BENCH_FRICTION`).
+    arm : prr.arm.TwoLinkArm, optional
+        Default Table 1.
+    reference : object with ``joint(t)``, optional
+        Default `prr.trajectory.PaperTrajectory()`.
+    t_end, step : float
+        The average is over t = 0, step, ... < t_end, in s, both > 0.
+
+    Returns
+    -------
+    tuple of 2 float
+        c_1, c_2 in 1/s.
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range.
+
+    Examples
+    --------
+    >>> [round(c, 2) for c in effective_damping()]
+    [0.77, 0.89]
+    """
+    d = _pair("viscous", viscous, validate.nonnegative)
+    t_end = float(validate.positive("t_end", t_end))
+    step = float(validate.positive("step", step))
+    arm = TwoLinkArm() if arm is None else arm
+    reference = PaperTrajectory() if reference is None else reference
+    M = arm.M(reference.joint(np.arange(0.0, t_end, step))[0])
+    return tuple(float(np.mean(d[j] / M[:, j, j])) for j in range(2))

@@ -8,6 +8,8 @@ References
 ----------
 Eq (40) of "Proportional Retarded Control of Robot Manipulators".
 """
+from dataclasses import dataclass
+
 import numpy as np
 from scipy import signal
 from scipy.integrate import cumulative_trapezoid
@@ -15,7 +17,7 @@ from scipy.integrate import cumulative_trapezoid
 from . import validate
 
 __all__ = ["isi", "rms", "spectrum", "band_power", "peak_frequency", "saturation_fraction", "summary",
-           "HIGH_FREQUENCY"]
+           "summaries", "across", "Spectrum", "torque_spectra", "isi_curves", "HIGH_FREQUENCY"]
 
 
 HIGH_FREQUENCY = 10.0
@@ -236,3 +238,177 @@ def summary(run, limits=(4.412, 0.294), f_high=HIGH_FREQUENCY, segment=1024):
               "peak_hz": peak_frequency(f, p, f_high),
               "saturation": saturation_fraction(run.tau, limits)}
     return {k: [float(x) for x in v] for k, v in values.items()}
+
+
+def summaries(runs, **kwargs):
+    """`summary` of each run of a dict label -> run, in order.
+
+    Parameters
+    ----------
+    runs : dict of str to prr.simulate.SimulationResult
+    **kwargs
+        Passed to `summary` (``limits``, ``f_high``, ``segment``).
+
+    Returns
+    -------
+    dict of str to dict
+        One summary per label.
+
+    Raises
+    ------
+    ValueError
+        If `runs` is not a dict.
+
+    See Also
+    --------
+    prr.metrics.summary : the summary of one run.
+
+    Examples
+    --------
+    >>> from prr.control import PRG
+    >>> from prr.simulate import simulate
+    >>> s = summaries({"PR+G": simulate(PRG(), t_end=1.0)})
+    >>> list(s), s["PR+G"]["saturation"]
+    (['PR+G'], [0.0, 0.0])
+    """
+    if not isinstance(runs, dict):
+        raise ValueError(f"runs must be a dict of label -> run, got {type(runs).__name__}")
+    return {label: summary(run, **kwargs) for label, run in runs.items()}
+
+
+def across(sweep, name, joint):
+    """One measure of a sweep of summaries, per label: a list with one entry per sweep step.
+
+    Parameters
+    ----------
+    sweep : dict of key to (dict of label to summary)
+        E.g. encoder resolution -> `summaries` of the comparison at that resolution.
+    name : str
+        A key of `summary` ("isi", "power_above", ...).
+    joint : int
+        1 or 2.
+
+    Returns
+    -------
+    dict of str to list of float
+        label -> the measure at each step of the sweep, in the sweep's order.
+
+    Raises
+    ------
+    ValueError
+        If the sweep is empty, `joint` is not 1 or 2, or `name` is not a measure.
+
+    Examples
+    --------
+    >>> sweep = {300: {"PR+G": {"isi": [1.0, 2.0]}}, 1200: {"PR+G": {"isi": [0.5, 1.5]}}}
+    >>> across(sweep, "isi", 2)
+    {'PR+G': [2.0, 1.5]}
+    """
+    if not sweep:
+        raise ValueError("sweep must hold at least one step")
+    if joint not in (1, 2):
+        raise ValueError(f"joint must be 1 or 2, got {joint!r}")
+    steps = list(sweep.values())
+    if any(name not in s for step in steps for s in step.values()):
+        raise ValueError(f"name must be a measure of the summaries, got {name!r}")
+    return {label: [step[label][name][joint - 1] for step in steps] for label in steps[0]}
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    """A power spectral density per joint and its largest peak above a frequency.
+
+    Attributes
+    ----------
+    f : ndarray, shape (m,)
+        Frequencies in Hz.
+    psd : ndarray, shape (m, joints)
+        Power spectral density (`spectrum`).
+    peak : ndarray, shape (joints,)
+        Frequency of the largest value above `f_high`, Hz (`peak_frequency`).
+    f_high : float
+        The frequency in Hz above which `peak` is sought.
+    """
+
+    f: np.ndarray
+    psd: np.ndarray
+    peak: np.ndarray
+    f_high: float
+
+
+def torque_spectra(runs, f_high=HIGH_FREQUENCY, segment=1024):
+    """The torque spectrum of each run (Figures 15 and 16), with its peak above `f_high`.
+
+    Parameters
+    ----------
+    runs : dict of str to prr.simulate.SimulationResult
+    f_high : float
+        Frequency in Hz above which the largest peak is sought, >= 0.
+    segment : int
+        Welch segment length in samples (see `spectrum`).
+
+    Returns
+    -------
+    dict of str to Spectrum
+        One spectrum of the applied torque per label, in order.
+
+    Raises
+    ------
+    ValueError
+        If `runs` is not a dict or a parameter is out of range.
+
+    See Also
+    --------
+    prr.plots.torque_spectra : draws them.
+
+    Examples
+    --------
+    >>> from prr.control import PRG
+    >>> from prr.simulate import simulate
+    >>> s = torque_spectra({"PR+G": simulate(PRG(), t_end=2.0)})["PR+G"]
+    >>> s.psd.shape, float(s.f[1])
+    ((513, 2), 0.9765625)
+    """
+    if not isinstance(runs, dict):
+        raise ValueError(f"runs must be a dict of label -> run, got {type(runs).__name__}")
+    f_high = float(validate.nonnegative("f_high", f_high))
+    out = {}
+    for label, run in runs.items():
+        f, p = spectrum(run.tau, run.t[1] - run.t[0], segment)
+        out[label] = Spectrum(f, p, peak_frequency(f, p, f_high), f_high)
+    return out
+
+
+def isi_curves(runs):
+    """ISI(t) of eq (40) of each run (Figures 17 and 18): label -> (t, ISI of shape (n, 2)).
+
+    Parameters
+    ----------
+    runs : dict of str to prr.simulate.SimulationResult
+
+    Returns
+    -------
+    dict of str to (ndarray, ndarray)
+        Times in s and `isi` of the run's error, per label.
+
+    Raises
+    ------
+    ValueError
+        If `runs` is not a dict.
+
+    See Also
+    --------
+    prr.metrics.isi : the index itself.
+    prr.plots.isi_curves : draws them.
+
+    Examples
+    --------
+    >>> from prr.control import PRG
+    >>> from prr.simulate import simulate
+    >>> t, values = isi_curves({"PR+G": simulate(PRG(), t_end=1.0)})["PR+G"]
+    >>> values.shape, float(values[0, 0])
+    ((1001, 2), 0.0)
+    """
+    if not isinstance(runs, dict):
+        raise ValueError(f"runs must be a dict of label -> run, got {type(runs).__name__}")
+    return {label: (run.t, isi(run.t, run.e)) for label, run in runs.items()}

@@ -42,7 +42,7 @@ from . import validate
 from .arm import TwoLinkArm
 
 __all__ = ["CartesianPath", "PAPER_PATH", "PAPER_DURATION", "PaperTrajectory", "SampledReference",
-           "quintic"]
+           "Rest", "quintic"]
 
 _MATH = SimpleNamespace(sin=math.sin, cos=math.cos, sqrt=math.sqrt, atan2=math.atan2, round=round)
 _NUMPY = SimpleNamespace(sin=np.sin, cos=np.cos, sqrt=np.sqrt, atan2=np.arctan2, round=np.round)
@@ -382,3 +382,27 @@ class SampledReference:
         if 0 <= k < len(self._rows) and abs(t - k * self.sample_time) <= 1e-9 * self.sample_time:
             return self._rows[k]
         return self.reference.at(t)
+
+
+class Rest:
+    """The reference q* = 0 at all times: the arm hanging at rest.
+
+    A constant reference, for the free decay of an error from a start off it (the arm
+    started at q0, the controller pulling it back to the hanging pose).
+
+    Examples
+    --------
+    >>> Rest().at(3.0)
+    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> [a.shape for a in Rest().joint([0.0, 1.0])]
+    [(2, 2), (2, 2), (2, 2)]
+    """
+
+    def at(self, t):
+        """Six zeros (q1, q2, dq1, dq2, ddq1, ddq2) at any time t."""
+        return (0.0,) * 6
+
+    def joint(self, t):
+        """q*, dq*, ddq*, each zeros of shape t.shape + (2,), as `PaperTrajectory.joint`."""
+        zeros = np.zeros(np.shape(t) + (2,))
+        return zeros, zeros.copy(), zeros.copy()
