@@ -169,7 +169,8 @@ def test_bench_figures_draw_one_curve_per_setting(bench_runs):
     import matplotlib.pyplot as plt
     from prr import metrics, plots
     figs = [plots.bench_errors(bench_runs, 1, zoom=(1.5, 2.0)), plots.bench_torques(bench_runs, 2, LIMITS[1]),
-            plots.torque_spectra(bench_runs, 1), plots.isi_curves(bench_runs, 2)]
+            plots.torque_spectra(metrics.torque_spectra(bench_runs), 1),
+            plots.isi_curves(metrics.isi_curves(bench_runs), 2)]
     assert plt.get_fignums() == []
     errors, torques, spectra, isi = figs
     assert len(errors.axes[0].lines) == 4 and len(torques.axes) == 4

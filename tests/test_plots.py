@@ -2,7 +2,7 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from prr import error_dynamics, plots, tuning
+from prr import error_dynamics, metrics, plots, tuning
 
 
 def test_figures_are_not_registered_with_pyplot_and_render_png():
@@ -24,3 +24,25 @@ def test_loop_responses_draws_one_line_per_loop():
     t = np.linspace(0, 1, 11)
     fig = plots.loop_responses(t, {"a": np.cos(t), "b": np.sin(t)})
     assert [line.get_label() for line in fig.axes[0].lines] == ["a", "b"]
+
+
+def test_torque_spectra_draws_the_spectra_it_is_given_and_marks_their_peaks():
+    f = np.linspace(0.0, 500.0, 513)
+    psd = np.column_stack([np.exp(-f / 100), np.exp(-f / 50)])
+    spectra = {"PD+G, wc = 300": metrics.Spectrum(f, psd, np.array([f[40], f[60]]), 10.0),
+               "PR+G": metrics.Spectrum(f, psd / 10, np.array([f[20], f[30]]), 10.0)}
+    ax = plots.torque_spectra(spectra, 2).axes[0]
+    curve, marker, pr_curve, pr_marker, line_10hz = ax.lines
+    np.testing.assert_array_equal(curve.get_ydata(), psd[:, 1])
+    np.testing.assert_array_equal(pr_curve.get_ydata(), psd[:, 1] / 10)
+    assert marker.get_xdata()[0] == f[60] and pr_marker.get_xdata()[0] == f[30]
+    assert curve.get_color() == plots.BENCH_COLORS[300.0] and pr_curve.get_color() == plots.BENCH_COLORS["pr"]
+    assert line_10hz.get_xdata()[0] == 10.0
+
+
+def test_isi_curves_draws_the_curves_it_is_given():
+    t = np.linspace(0.0, 1.0, 11)
+    values = np.column_stack([t, t**2])
+    ax = plots.isi_curves({"PD+G, no filter": (t, values)}, 2).axes[0]
+    np.testing.assert_array_equal(ax.lines[0].get_ydata(), values[1:, 1])
+    assert ax.lines[0].get_color() == plots.BENCH_COLORS[None]

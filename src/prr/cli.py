@@ -173,8 +173,10 @@ def _figures(args):
         12: lambda: plots.cartesian_path(ideal()[1], magnify=200),
         13: lambda: plots.bench_torques(bench(), 1, limits[0]),
         14: lambda: plots.bench_torques(bench(), 2, limits[1]),
-        15: lambda: plots.torque_spectra(bench(), 1), 16: lambda: plots.torque_spectra(bench(), 2),
-        17: lambda: plots.isi_curves(bench(), 1), 18: lambda: plots.isi_curves(bench(), 2),
+        15: lambda: plots.torque_spectra(metrics.torque_spectra(bench()), 1),
+        16: lambda: plots.torque_spectra(metrics.torque_spectra(bench()), 2),
+        17: lambda: plots.isi_curves(metrics.isi_curves(bench()), 1),
+        18: lambda: plots.isi_curves(metrics.isi_curves(bench()), 2),
     }
     written = []
     with progressbar.bar(len(makers), "figures") as bar:

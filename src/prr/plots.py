@@ -12,8 +12,6 @@ from matplotlib.figure import Figure
 import numpy as np
 from PIL import Image
 
-from . import metrics
-
 __all__ = ["STYLE", "COLORS", "styled", "figure", "decay_envelope", "loop_responses",
            "workspace", "reference_trajectory", "joint_tracking", "tracking_errors",
            "cartesian_path", "sampled_vs_continuous", "energy_drift"]
@@ -526,9 +524,23 @@ def _bench_color(run):
     return BENCH_COLORS["pr"] if s.get("controller") != "PD+G" else BENCH_COLORS.get(s.get("omega_c"), "tab:purple")
 
 
+def _tex(label):
+    return label.replace("wc =", r"$\omega_c$ =")
+
+
+def _setting_color(label):
+    """The colour of a setting of `prr.experiments.SETTINGS`, from its label."""
+    if label.startswith("PR"):
+        return BENCH_COLORS["pr"]
+    for omega_c in (300.0, 100.0):
+        if f"wc = {omega_c:g}" in label:
+            return BENCH_COLORS[omega_c]
+    return BENCH_COLORS[None] if "no filter" in label else "tab:purple"
+
+
 def _runs(runs):
     items = list(runs.items()) if isinstance(runs, dict) else [(_label(r), r) for r in runs]
-    return [(label.replace("wc =", r"$\omega_c$ ="), run) for label, run in items]
+    return [(_tex(label), run) for label, run in items]
 
 
 @styled
@@ -568,33 +580,37 @@ def bench_torques(runs, joint, limit, window=None):
 
 
 @styled
-def torque_spectra(runs, joint, f_high=10.0, segment=1024):
-    """Power spectral density of tau_i per run (Figures 15 and 16), by Welch's method
-    (`prr.metrics.spectrum`); the largest peak above `f_high` is marked."""
+def torque_spectra(spectra, joint):
+    """Power spectral density of tau_i per setting (Figures 15 and 16), each curve with
+    its largest peak above its ``f_high`` marked.
+
+    `spectra` maps a setting's label to a `prr.metrics.Spectrum`
+    (`prr.metrics.torque_spectra`)."""
     j = joint - 1
     fig, ax = figure(width=7.0, height=4.0)
-    for label, run in _runs(runs):
-        f, p = metrics.spectrum(run.tau[:, j], run.t[1] - run.t[0], segment)
-        peak = float(metrics.peak_frequency(f, p, f_high))
-        color = _bench_color(run)
-        ax.semilogy(f, p, color=color, lw=0.9, label=f"{label} (peak above {f_high:g} Hz: {peak:.0f} Hz)")
-        ax.plot([peak], [p[np.searchsorted(f, peak)]], "v", color=color, ms=6)
-    ax.axvline(f_high, color="gray", lw=0.6, ls=":")
-    ax.set(xlabel="f [Hz]", ylabel=rf"PSD of $\tau_{joint}$ [N$^2$ m$^2$/Hz]", xlim=(0, f[-1]))
+    for label, s in spectra.items():
+        peak = float(s.peak[j])
+        color = _setting_color(label)
+        ax.semilogy(s.f, s.psd[:, j], color=color, lw=0.9,
+                    label=f"{_tex(label)} (peak above {s.f_high:g} Hz: {peak:.0f} Hz)")
+        ax.plot([peak], [s.psd[np.searchsorted(s.f, peak), j]], "v", color=color, ms=6)
+    ax.axvline(s.f_high, color="gray", lw=0.6, ls=":")
+    ax.set(xlabel="f [Hz]", ylabel=rf"PSD of $\tau_{joint}$ [N$^2$ m$^2$/Hz]", xlim=(0, s.f[-1]))
     ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0, 1), ncol=2)
     return fig
 
 
 @styled
-def isi_curves(runs, joint):
-    """ISI_qi(t) of eq (40) per run on a log scale (Figures 17 and 18)."""
+def isi_curves(curves, joint):
+    """ISI_qi(t) of eq (40) per setting on a log scale (Figures 17 and 18).
+
+    `curves` maps a setting's label to (t, ISI of shape (n, 2)) (`prr.metrics.isi_curves`)."""
     j = joint - 1
     fig, ax = figure(width=7.0, height=3.6)
     top = 0.0
-    for label, run in _runs(runs):
-        values = metrics.isi(run.t, run.e[:, j])
-        top = max(top, float(values[-1]))
-        ax.semilogy(run.t[1:], values[1:], color=_bench_color(run), label=label)
+    for label, (t, values) in curves.items():
+        top = max(top, float(values[-1, j]))
+        ax.semilogy(t[1:], values[1:, j], color=_setting_color(label), label=_tex(label))
     ax.set(xlabel="t [s]", ylabel=rf"ISI$_{{q{joint}}}$ [rad$^2$ s]", ylim=(top * 1e-5, top * 3))
     ax.legend(fontsize=8, loc="lower right")
     return fig
@@ -640,9 +656,7 @@ def resolution_sweep(counts, values, ylabel):
     controller: `values` maps label -> sequence, one entry per entry of `counts`."""
     fig, ax = figure(width=6.4, height=3.6)
     for label, y in values.items():
-        color = BENCH_COLORS["pr"] if label.startswith("PR") else BENCH_COLORS.get(
-            {"PD+G, wc = 300": 300.0, "PD+G, wc = 100": 100.0}.get(label), "black")
-        ax.loglog(counts, y, "o-", color=color, label=label)
+        ax.loglog(counts, y, "o-", color=_setting_color(label), label=label)
     ax.set(xlabel="encoder counts per revolution", ylabel=ylabel)
     ax.legend(fontsize=8)
     return fig
