@@ -318,14 +318,9 @@ def loop_rates(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME):
 
     Parameters
     ----------
-    kP, kR : float
-        Gains in 1/s^2.
-    T : float
-        Delay in s, > 0.
-    damping : float
-        The plant's effective viscous damping c in 1/s, >= 0.
-    sample_time : float
-        Ts in s, > 0.
+    kP, kR, T, damping, sample_time : float
+        The loop as in `sampled_decay_rate`: gains in 1/s^2, delay T > 0 in s, damping
+        c >= 0 in 1/s, Ts > 0 in s.
 
     Returns
     -------
@@ -334,7 +329,7 @@ def loop_rates(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME):
     Raises
     ------
     ValueError
-        For a parameter out of range.
+        If T or sample_time is not > 0, the damping is negative or a gain is not finite.
 
     See Also
     --------
@@ -362,14 +357,10 @@ def rate_curves(kP, kR, T, damping, sample_time=params.SAMPLE_TIME):
 
     Parameters
     ----------
-    kP, kR : float
-        Gains in 1/s^2.
-    T : float
-        Delay in s, > 0.
+    kP, kR, T, sample_time : float
+        As in `loop_rates`.
     damping : array_like
-        Dampings c in 1/s, each >= 0.
-    sample_time : float
-        Ts in s, > 0.
+        The dampings c of the curves in 1/s, each >= 0.
 
     Returns
     -------
@@ -379,7 +370,7 @@ def rate_curves(kP, kR, T, damping, sample_time=params.SAMPLE_TIME):
     Raises
     ------
     ValueError
-        For a parameter out of range.
+        If a damping is negative (or a parameter of `loop_rates` is out of range).
 
     See Also
     --------
@@ -406,12 +397,8 @@ def rightmost_mode(kP, kR, T, damping=0.0):
 
     Parameters
     ----------
-    kP, kR : float
-        Gains in 1/s^2.
-    T : float
-        Delay in s, >= 0.
-    damping : float
-        Effective viscous damping c in 1/s.
+    kP, kR, T, damping : float
+        As in `achieved_decay_rate`.
 
     Returns
     -------
@@ -442,10 +429,8 @@ def damping_for_rate(kP, kR, T, rate, c_max):
 
     Parameters
     ----------
-    kP, kR : float
-        Gains in 1/s^2.
-    T : float
-        Delay in s, >= 0.
+    kP, kR, T : float
+        As in `achieved_decay_rate`.
     rate : float
         The decay rate sought, 1/s, > 0.
     c_max : float
@@ -459,7 +444,7 @@ def damping_for_rate(kP, kR, T, rate, c_max):
     Raises
     ------
     ValueError
-        For a parameter out of range, or if the rate is not crossed on [0, c_max].
+        If rate or c_max is not > 0, or the rate is not crossed on [0, c_max].
 
     See Also
     --------

@@ -252,8 +252,8 @@ def effects_one_at_a_time(t_end=25.0, settings=(SETTINGS[0], SETTINGS[3])):
 
     Returns
     -------
-    dict of str to (dict of str to prr.simulate.SimulationResult)
-        Effect -> label -> run.
+    dict of str to dict
+        Effect -> the `comparison` on its bench (label -> run).
 
     See Also
     --------
@@ -315,14 +315,13 @@ def mass_scaling(factors=(0.8, 1.0, 1.2), t_end=25.0, settings=SETTINGS):
     ----------
     factors : sequence of float
         Mass factors of the model (`prr.arm.TwoLinkArm.scaled`), each > 0.
-    t_end : float
-        Length of each run in s, > 0.
-    settings : sequence of (label, kind, omega_c)
+    t_end, settings
+        As in `comparison`.
 
     Returns
     -------
-    dict of float to (dict of str to prr.simulate.SimulationResult)
-        Factor -> label -> run.
+    dict of float to dict
+        Mass factor -> the `comparison` with that model (label -> run).
 
     See Also
     --------
@@ -350,14 +349,13 @@ def encoder_sweep(ppr=(75, 300, 1200, 4800, 19200), t_end=25.0, settings=SETTING
     ----------
     ppr : sequence of int
         Pulses per revolution, each >= 1.
-    t_end : float
-        Length of each run in s, > 0.
-    settings : sequence of (label, kind, omega_c)
+    t_end, settings
+        As in `comparison`.
 
     Returns
     -------
-    dict of int to (dict of str to prr.simulate.SimulationResult)
-        Pulses per revolution -> label -> run.
+    dict of int to dict
+        Pulses per revolution -> the `comparison` with that encoder (label -> run).
 
     See Also
     --------

@@ -376,7 +376,7 @@ def effective_damping(viscous=BENCH_FRICTION["viscous"], arm=None, reference=Non
     Raises
     ------
     ValueError
-        For a parameter out of range.
+        If viscous does not hold 2 values >= 0, or t_end or step is not > 0.
 
     Examples
     --------

@@ -257,7 +257,7 @@ def summaries(runs, **kwargs):
     Raises
     ------
     ValueError
-        If `runs` is not a dict.
+        If `runs` is not a dict (a list of runs carries no labels).
 
     See Also
     --------
@@ -394,7 +394,7 @@ def isi_curves(runs):
     Raises
     ------
     ValueError
-        If `runs` is not a dict.
+        If `runs` is not a dict, or a run's times do not increase (see `isi`).
 
     See Also
     --------
