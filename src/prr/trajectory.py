@@ -41,8 +41,8 @@ import numpy as np
 from . import validate
 from .arm import ARRAY, SCALAR, TwoLinkArm
 
-__all__ = ["MAX_TABLE_ROWS", "CartesianPath", "PAPER_PATH", "PAPER_DURATION", "PaperTrajectory", "SampledReference",
-           "quintic"]
+__all__ = ["MAX_TABLE_ROWS", "CartesianPath", "PAPER_PATH", "PAPER_DURATION", "PaperTrajectory",
+           "SampledReference", "Rest", "quintic"]
 
 
 MAX_TABLE_ROWS = 2_000_000
@@ -506,3 +506,27 @@ class SampledReference:
         if 0 <= k < len(rows) and abs(t - k * self.sample_time) <= 1e-9 * self.sample_time:
             return rows[k]
         return self.reference.at(t)
+
+
+class Rest:
+    """The reference q* = 0 at all times: the arm hanging at rest.
+
+    A constant reference, for the free decay of an error from a start off it (the arm
+    started at q0, the controller pulling it back to the hanging pose).
+
+    Examples
+    --------
+    >>> Rest().at(3.0)
+    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    >>> [a.shape for a in Rest().joint([0.0, 1.0])]
+    [(2, 2), (2, 2), (2, 2)]
+    """
+
+    def at(self, t):
+        """Six zeros (q1, q2, dq1, dq2, ddq1, ddq2) at any time t."""
+        return (0.0,) * 6
+
+    def joint(self, t):
+        """q*, dq*, ddq*, each zeros of shape t.shape + (2,), as `PaperTrajectory.joint`."""
+        zeros = np.zeros(np.shape(t) + (2,))
+        return zeros, zeros.copy(), zeros.copy()
