@@ -480,7 +480,7 @@ def effective_damping(viscous=BENCH_FRICTION["viscous"], arm=None, reference=Non
     >>> [round(c, 2) for c in effective_damping()]
     [0.77, 0.89]
     """
-    d = _pair("viscous", viscous, validate.nonnegative)
+    d = validate.joint_pair("viscous", viscous, validate.nonnegative)
     t_end = float(validate.positive("t_end", t_end))
     step = float(validate.positive("step", step))
     arm = TwoLinkArm() if arm is None else arm
