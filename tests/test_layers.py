@@ -15,10 +15,10 @@ import pytest
 SRC = pathlib.Path(__file__).resolve().parents[1] / "src" / "prr"
 
 LAYERS = [
-    ("leaves", {"params", "validate", "progressbar", "tables"}),
+    ("leaves", {"params", "validate", "progressbar", "tables", "pages"}),
     ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
     ("analysis", {"regions", "decay"}),
-    ("robot", {"arm", "trajectory"}),
+    ("robot", {"arm", "arm_checks", "trajectory"}),
     ("control", {"control"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
     ("experiments", {"experiments"}),

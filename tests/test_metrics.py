@@ -3,6 +3,8 @@ import numpy as np
 import pytest
 
 from prr import metrics
+from prr.control import PRG
+from prr.simulate import simulate
 
 
 def test_spectrum_of_a_sinusoid_peaks_at_its_frequency_with_its_power():
@@ -45,11 +47,24 @@ def test_bad_input_names_the_parameter(call, message):
 
 
 def test_summary_of_a_run():
-    from prr.control import PRG
-    from prr.simulate import simulate
     run = simulate(PRG(), t_end=2.0)
     s = metrics.summary(run)
     assert s["isi"] == pytest.approx(metrics.isi(run.t, run.e)[-1].tolist())
     assert s["peak_error"] == pytest.approx(np.abs(run.e).max(axis=0).tolist())
     assert all(p >= metrics.HIGH_FREQUENCY for p in s["peak_hz"])
     assert s["saturation"] == [0.0, 0.0]
+
+
+def test_tracking_measures_of_a_short_run():
+    fine, coarse = simulate(PRG(sample_time=5e-4), t_end=2.0), simulate(PRG(), t_end=2.0)
+    merit = metrics.tracking_figures(coarse)
+    assert merit["peak_error"] == pytest.approx(np.abs(coarse.e).max(axis=0))
+    assert metrics.window_peak(coarse, 1.5, 2.1) == pytest.approx(np.abs(coarse.e[coarse.t > 1.5]).max(axis=0))
+    gap = metrics.joint_gap(fine, coarse)
+    assert 0 < gap.max() < 1e-4                # the move has started: a small, real difference
+    with pytest.raises(ValueError, match="ideal must span run"):
+        metrics.joint_gap(coarse, fine)
+    with pytest.raises(ValueError, match="window"):
+        metrics.window_peak(coarse, 1.0, 1.0005)
+    with pytest.raises(ValueError, match="run must be"):
+        metrics.tracking_figures("run")

@@ -213,6 +213,10 @@ def test_workers_give_the_runs_of_one_process_bit_for_bit():
     (lambda: simulate_batch(PRG(), t_end=1.0), "batch controller"),
     (lambda: simulate_batch([PRG(), PRG()], t_end=1.0, plant=[ARM] * 3), "plant"),
     (lambda: simulate_dde(t_end=0.0), "t_end"),
+    (lambda: experiments.model_mismatch((0.0,), t_end=0.5), "factors"),
+    (lambda: experiments.model_mismatch((1.2,), t_end=0.5, arm="arm"), "arm"),
+    (lambda: experiments.sampling_study((0.0,), t_end=0.5), "steps"),
+    (lambda: experiments.free_swing((0.0, 0.0, 0.0), (0.0, 0.0)), "q0"),
 ])
 def test_bad_input_raises(call, match):
     with pytest.raises(ValueError, match=match):
@@ -229,13 +233,13 @@ def test_robot_figures(paper_runs):
     ref = PaperTrajectory()
     t = np.linspace(0, 25, 501)
     figures = [
-        plots.workspace(ARM, ref), plots.workspace(ARM),
+        plots.workspace(ARM.reach, ref.cartesian(t)[0], ref.poses([0.0, 12.0])), plots.workspace(ARM.reach),
         plots.reference_trajectory(t, *ref.joint(t), compare=PaperTrajectory(transfer="line").joint(t)),
         plots.joint_tracking(pd, 1), plots.joint_tracking(pr, 2),
         plots.tracking_errors([pd, pr], 1, zoom=(11.0, 13.0)),
         plots.cartesian_path(pr, magnify=200), plots.cartesian_path(pd),
         plots.sampled_vs_continuous(pr, pr, 2),
-        plots.energy_drift(t, 1 + 1e-9 * t),
+        plots.energy_drift(t, 1e-9 * t),
     ]
     assert all(isinstance(f, Figure) for f in figures)
     assert len(figures[5].axes) == 2

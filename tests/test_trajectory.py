@@ -7,7 +7,7 @@ import pytest
 
 from prr.arm import TwoLinkArm
 from prr.trajectory import (PAPER_PATH, CartesianPath, PaperTrajectory, SampledReference,
-                            quintic)
+                            printed_circle_jump, quintic)
 
 REF = PaperTrajectory()
 LINE = PaperTrajectory(transfer="line")
@@ -178,3 +178,18 @@ def test_bad_arguments_raise():
         REF.joint([0.0, math.inf])
     with pytest.raises(ValueError, match="sample_time"):
         SampledReference(REF, 0.0)
+
+
+def test_poses_departure_acceleration_and_the_printed_circle():
+    ref = PaperTrajectory()
+    poses = ref.poses([0.0, 12.0])
+    assert poses.shape == (2, 3, 2)
+    assert np.allclose(poses[:, 2], ref.cartesian(np.array([0.0, 12.0]))[0])
+    assert np.allclose(np.hypot(*poses[:, 1].T), ref.arm.params.L1)
+    assert printed_circle_jump() == pytest.approx(0.13 * np.sqrt(2))
+    with pytest.raises(ValueError, match="after"):
+        ref.departure_acceleration([2.0])
+    with pytest.raises(ValueError, match="joint"):
+        ref.departure_acceleration([0.1], joint=3)
+    with pytest.raises(ValueError, match="path"):
+        printed_circle_jump("paper")

@@ -101,3 +101,10 @@ def test_pr_gains_reject_bad_input(kwargs, message):
 def test_pd_gains_reject_bad_input(omega0, zeta, message):
     with pytest.raises(ValueError, match=message):
         tuning.pd_gains(omega0, zeta)
+
+
+def test_printed_comparison_rounds_to_the_printed_digits():
+    rows = tuning.printed_comparison([("PR+G kR", "pr", "kR", ("434.538", "368.2"))])
+    assert [agrees for *_, agrees in rows] == [True, False]
+    with pytest.raises(ValueError, match="controller"):
+        tuning.printed_comparison([("x", "pid", "kP", ("1", "1"))])

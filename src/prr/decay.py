@@ -8,7 +8,9 @@
   or interpolated delays and an optional computation delay;
 * from the delays the bench can realize: `delay_rounding`, T of (39) in whole samples;
 * from a response: `peak_decay_rate` (a line through log|e| at its peaks) and
-  `envelope_decay_rate` (a line through the log of the running maximum of the tail).
+  `envelope_decay_rate` (a line through the log of the running maximum of the tail);
+  `weighted_fit_residual` tells whether e(t) e^{st} is a polynomial in t (a multiple
+  root at -s).
 
 References
 ----------
@@ -29,7 +31,7 @@ from . import params, tuning, validate
 from .quasipoly import QuasiPolynomial
 
 __all__ = ["DelayRounding", "delay_rounding", "achieved_decay_rate", "sampled_decay_rate",
-           "peak_decay_rate", "envelope_decay_rate"]
+           "peak_decay_rate", "envelope_decay_rate", "weighted_fit_residual"]
 
 
 @dataclass(frozen=True)
@@ -283,3 +285,50 @@ def envelope_decay_rate(t, e, lo=1e-2, hi=1e-6):
         raise ValueError(f"the envelope holds {band.sum()} samples between {hi:g} and {lo:g} "
                          "of its start; at least 3 are needed (a longer or faster-decaying response)")
     return float(-np.polyfit(t[band], np.log(env[band]), 1)[0])
+
+
+def weighted_fit_residual(t, e, s, degree=2, t_min=0.1):
+    """How far e(t) e^{st} is from a polynomial of `degree` in t, for t > t_min.
+
+    A root of multiplicity m at -s, dominant, makes the weighted response a polynomial
+    of degree m - 1 once the faster roots have died out: the triple root of the tuning
+    rule leaves a quadratic.
+
+    Parameters
+    ----------
+    t, e : array_like
+        Times (increasing) and response, of equal length.
+    s : float
+        The weight's exponent in 1/s (the decay rate to test).
+    degree : int
+        Degree of the fitted polynomial, >= 0.
+    t_min : float
+        Start of the fit in s; at least degree + 2 samples must lie after it.
+
+    Returns
+    -------
+    float
+        max |fit - e e^{st}| / max |e e^{st}| over t > t_min (least-squares fit).
+
+    See Also
+    --------
+    peak_decay_rate, envelope_decay_rate
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 1, 101)
+    >>> bool(weighted_fit_residual(t, (1 + t + t**2) * np.exp(-50 * t), 50.0) < 1e-12)
+    True
+    """
+    t, e = np.asarray(t, dtype=float), np.asarray(e, dtype=float)
+    if t.shape != e.shape or t.ndim != 1:
+        raise ValueError(f"t and e must be 1-D arrays of equal length, got shapes {t.shape} and {e.shape}")
+    s = float(validate.finite("s", s))
+    if not (isinstance(degree, (int, np.integer)) and degree >= 0):
+        raise ValueError(f"degree must be an integer >= 0, got {degree!r}")
+    late = t > float(validate.finite("t_min", t_min))
+    if late.sum() < degree + 2:
+        raise ValueError(f"t_min must leave at least degree + 2 = {degree + 2} samples, got {late.sum()}")
+    weighted = e[late] * np.exp(s * t[late])
+    fit = np.polyval(np.polyfit(t[late], weighted, degree), t[late])
+    return float(np.max(np.abs(fit - weighted)) / np.max(np.abs(weighted)))

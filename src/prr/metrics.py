@@ -15,7 +15,7 @@ from scipy.integrate import cumulative_trapezoid
 from . import validate
 
 __all__ = ["isi", "rms", "spectrum", "band_power", "peak_frequency", "saturation_fraction", "summary",
-           "HIGH_FREQUENCY"]
+           "HIGH_FREQUENCY", "tracking_figures", "window_peak", "joint_gap"]
 
 
 HIGH_FREQUENCY = 10.0
@@ -236,3 +236,100 @@ def summary(run, limits=(4.412, 0.294), f_high=HIGH_FREQUENCY, segment=1024):
               "peak_hz": peak_frequency(f, p, f_high),
               "saturation": saturation_fraction(run.tau, limits)}
     return {k: [float(x) for x in v] for k, v in values.items()}
+
+
+def _check_run(name, run):
+    if not all(hasattr(run, k) for k in ("t", "q", "e", "tau")):
+        raise ValueError(f"{name} must be a prr.simulate.SimulationResult, got {run!r}")
+    return run
+
+
+def tracking_figures(run):
+    """The figures of merit of a tracking run in the ideal setting.
+
+    Parameters
+    ----------
+    run : prr.simulate.SimulationResult
+
+    Returns
+    -------
+    dict
+        ``peak_error`` and ``rms_error``: max |e_i| and the RMS of e_i per joint, rad;
+        ``peak_path_error``: max |p - p*| of the end effector, m; ``peak_torque``:
+        max |tau_i| per joint, N m.
+
+    See Also
+    --------
+    summary : the measures of a run on the test bench.
+
+    Examples
+    --------
+    >>> from prr.control import PRG
+    >>> from prr.simulate import simulate
+    >>> merit = tracking_figures(simulate(PRG(), t_end=1.0))
+    >>> sorted(merit), float(merit["peak_path_error"])
+    (['peak_error', 'peak_path_error', 'peak_torque', 'rms_error'], 0.0)
+    """
+    _check_run("run", run)
+    return {"peak_error": run.peak_error(), "rms_error": rms(run.e),
+            "peak_path_error": float(run.cartesian_error().max()),
+            "peak_torque": np.abs(run.tau).max(axis=0)}
+
+
+def window_peak(run, t0, t1):
+    """max |e_i| per joint over the open window t0 < t < t1, in rad.
+
+    Parameters
+    ----------
+    run : prr.simulate.SimulationResult
+    t0, t1 : float
+        Window in s, t0 < t1, holding at least one sample.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        The peak per joint; the offset a constant disturbance leaves while the arm rests.
+
+    Examples
+    --------
+    >>> from prr.control import PRG
+    >>> from prr.simulate import simulate
+    >>> window_peak(simulate(PRG(), t_end=1.0), 0.2, 0.8)
+    array([0., 0.])
+    """
+    t0, t1 = float(validate.finite("t0", t0)), float(validate.finite("t1", t1))
+    window = (_check_run("run", run).t > t0) & (run.t < t1)
+    if not window.any():
+        raise ValueError(f"the window t0 < t < t1 must hold a sample, got ({t0:g}, {t1:g}) s")
+    return np.abs(run.e[window]).max(axis=0)
+
+
+def joint_gap(run, ideal):
+    """max |q_i - q_i^ideal| per joint, on the grid of `ideal`, in rad.
+
+    Parameters
+    ----------
+    run, ideal : prr.simulate.SimulationResult
+        Two runs of the same length; the sample time of `ideal` must be a whole
+        multiple of that of `run` (a finer run is read at every k-th sample).
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        The largest difference of each joint angle.
+
+    Examples
+    --------
+    >>> from prr import control, simulate
+    >>> fine = simulate.simulate(control.PRG(sample_time=5e-4), t_end=1.0)
+    >>> coarse = simulate.simulate(control.PRG(), t_end=1.0)
+    >>> joint_gap(fine, coarse)
+    array([0., 0.])
+    """
+    _check_run("run", run), _check_run("ideal", ideal)
+    step, coarse = run.t[1] - run.t[0], ideal.t[1] - ideal.t[0]
+    k = int(round(coarse / step))
+    if k < 1 or abs(k * step - coarse) > 1e-9 * coarse or run.t[::k].shape != ideal.t.shape:
+        raise ValueError("ideal must span run on a grid k times coarser (k a whole number), "
+                         f"got sample times {coarse:g} s and {step:g} s")
+    return np.abs(run.q[::k] - ideal.q).max(axis=0)

@@ -42,6 +42,7 @@ __all__ = [
     "PAPER_PR",
     "PAPER_PD",
     "PAPER_CUTOFF",
+    "PRINTED_GAINS",
 ]
 
 GRAVITY = 9.81
@@ -157,3 +158,15 @@ ACTUATORS = Actuators()
 ENCODER = Encoder()
 PAPER_PR = PRDesign()
 PAPER_PD = PDDesign()
+
+PRINTED_GAINS = (
+    ("PR+G kP", "pr", "kP", ("2696", "2221")),
+    ("PR+G kR", "pr", "kR", ("434.538", "368.070")),
+    ("PR+G T [s]", "pr", "T", ("0.026", "0.0285")),
+    ("PR+G sigma* [1/s]", "pr", "sigma", ("73.353", "66.553")),
+    ("PD+G kP", "pd", "kP", ("2500", "2025")),
+    ("PD+G kD", "pd", "kD", ("70", "63")),
+)
+"""The gains of Section V as the paper prints them: (label, controller "pr" or "pd",
+attribute of `prr.tuning.PRGains` or `PDGains`, (joint 1, joint 2) as printed text, so
+that the printed digits count)."""

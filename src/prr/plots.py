@@ -111,31 +111,26 @@ def _color(run):
 
 
 @styled
-def workspace(arm, reference=None, poses=(0.0, 2.5, 3.5, 8.0, 12.0, 16.0)):
-    """The workspace annulus of `arm`, the Cartesian reference path and a few arm poses.
+def workspace(reach, path=None, poses=()):
+    """The workspace annulus, a Cartesian reference path and a few arm poses.
 
-    `reference` is a `prr.trajectory.PaperTrajectory` (or None); `poses` are times at
-    which the arm is drawn on the reference.
+    `reach` is the (inner, outer) radius of the annulus in m (`TwoLinkArm.reach`),
+    `path` the reference points, shape (n, 2) (`PaperTrajectory.cartesian`), and `poses`
+    the arms to draw, shape (k, 3, 2): base, elbow and tip of each
+    (`PaperTrajectory.poses`).
     """
     fig, ax = figure(width=5.2, height=4.6)
-    lo, hi = arm.reach
+    lo, hi = reach
     phi = np.linspace(0, 2 * np.pi, 400)
     ax.fill(hi * np.cos(phi), hi * np.sin(phi), color=COLORS["envelope"], alpha=0.12, lw=0)
     ax.fill(lo * np.cos(phi), lo * np.sin(phi), color="white", lw=0)
     ax.plot(hi * np.cos(phi), hi * np.sin(phi), color=COLORS["envelope"], lw=0.8,
             label=f"workspace {lo:g} m <= r <= {hi:g} m")
     ax.plot(lo * np.cos(phi), lo * np.sin(phi), color=COLORS["envelope"], lw=0.8)
-    if reference is not None:
-        t = np.linspace(0, reference.path.times[-1], 2000)
-        p = reference.cartesian(t)[0]
-        ax.plot(p[:, 0], p[:, 1], color=COLORS["ref"], lw=1.2, label="reference path")
-        q = reference.joint(np.asarray(poses, dtype=float))[0]
-        L1 = arm.params.L1
-        for qi in q:
-            elbow = (L1 * np.sin(qi[0]), -L1 * np.cos(qi[0]))
-            tip = arm.forward_kinematics(qi)
-            ax.plot([0, elbow[0], tip[0]], [0, elbow[1], tip[1]], "-o", color=COLORS["joint2"],
-                    lw=2, ms=3, alpha=0.7)
+    if path is not None:
+        ax.plot(path[:, 0], path[:, 1], color=COLORS["ref"], lw=1.2, label="reference path")
+    for pose in poses:
+        ax.plot(pose[:, 0], pose[:, 1], "-o", color=COLORS["joint2"], lw=2, ms=3, alpha=0.7)
     ax.plot([0], [0], "ks", ms=5)
     ax.set(xlabel="x [m]", ylabel="y [m]", aspect="equal")
     ax.legend(loc="upper left", fontsize=8)
@@ -240,10 +235,11 @@ def sampled_vs_continuous(sampled, ideal, joint):
 
 
 @styled
-def energy_drift(t, energy):
-    """Relative drift (E(t) - E(0)) / E(0) of a free swing: a check of the model."""
+def energy_drift(t, drift):
+    """Relative drift (E(t) - E(0)) / E(0) of a free swing (`prr.arm_checks.energy_drift`):
+    a check of the model."""
     fig, ax = figure(width=6.4, height=2.8)
-    ax.plot(t, (energy - energy[0]) / energy[0], color=COLORS["joint1"])
+    ax.plot(t, drift, color=COLORS["joint1"])
     ax.set(xlabel="t [s]", ylabel="(E - E(0)) / E(0)")
     ax.ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
     return fig

@@ -42,7 +42,7 @@ from . import validate
 from .arm import TwoLinkArm
 
 __all__ = ["CartesianPath", "PAPER_PATH", "PAPER_DURATION", "PaperTrajectory", "SampledReference",
-           "quintic"]
+           "quintic", "printed_circle_jump"]
 
 _MATH = SimpleNamespace(sin=math.sin, cos=math.cos, sqrt=math.sqrt, atan2=math.atan2, round=round)
 _NUMPY = SimpleNamespace(sin=np.sin, cos=np.cos, sqrt=np.sqrt, atan2=np.arctan2, round=np.round)
@@ -321,9 +321,90 @@ class PaperTrajectory:
         by = ddy - L1 * c1 * w1 - L2 * c12 * w12
         return q1, q2, dq1, dq2, (j22 * bx - j12 * by) / det, (j11 * by - j21 * bx) / det
 
+    def poses(self, t):
+        """The arm on the reference at times `t`: base, elbow and tip in the plane.
+
+        Parameters
+        ----------
+        t : array_like, shape (n,)
+            Times in s.
+
+        Returns
+        -------
+        ndarray, shape (n, 3, 2)
+            For each time the points (x, y) in m of the base, the elbow and the end
+            effector: the arm drawn as two segments.
+
+        Examples
+        --------
+        >>> np.round(PaperTrajectory().poses([0.0]), 6) + 0.0
+        array([[[ 0.  ,  0.  ],
+                [ 0.  , -0.2 ],
+                [ 0.  , -0.38]]])
+        """
+        t = validate.real("t", t)
+        q = self.joint(np.atleast_1d(t))[0]
+        L1 = self.arm.params.L1
+        elbow = np.stack([L1 * np.sin(q[:, 0]), -L1 * np.cos(q[:, 0])], -1)
+        return np.stack([np.zeros_like(elbow), elbow, self.arm.forward_kinematics(q)], 1)
+
+    def departure_acceleration(self, after, joint=2):
+        """|ddq*_joint| at `after` seconds after the arm leaves the start point A.
+
+        Parameters
+        ----------
+        after : array_like, shape (n,)
+            Times in s after the start of the first move, each in (0, its duration).
+        joint : {1, 2}
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            In rad/s^2. With ``transfer="line"`` it grows like after^(-1/2) (the stretched
+            arm); with ``transfer="joint"`` it starts from 0.
+
+        Examples
+        --------
+        >>> np.round(PaperTrajectory().departure_acceleration([1e-2, 1e-4]), 6)
+        array([0.16157 , 0.001648])
+        """
+        after = validate.positive("after", after)
+        t1, t2 = self.path.times[:2]
+        validate.check("after", after, after < t2 - t1, f"< {t2 - t1:g} s (the first move)")
+        if joint not in (1, 2):
+            raise ValueError(f"joint must be 1 or 2, got {joint!r}")
+        return np.abs(self.joint(t1 + np.atleast_1d(after))[2][:, joint - 1])
+
     def sampled(self, sample_time, t_end=PAPER_DURATION):
         """This reference tabulated at the controller's sample instants (`SampledReference`)."""
         return SampledReference(self, sample_time, t_end)
+
+
+def printed_circle_jump(path=PAPER_PATH):
+    """The jump in m of the reference at the start of the circle as the paper prints it.
+
+    The paper's x* = 0.21 + 0.13 sin(phi), y* = 0.13 cos(phi) with phi = 0 starts at
+    centre + radius (sin 0, cos 0), not at B where the arm waits.
+
+    Parameters
+    ----------
+    path : CartesianPath
+        Default `PAPER_PATH`.
+
+    Returns
+    -------
+    float
+        The distance from B to the printed circle's first point.
+
+    Examples
+    --------
+    >>> round(printed_circle_jump(), 4)
+    0.1838
+    """
+    if not isinstance(path, CartesianPath):
+        raise ValueError(f"path must be a CartesianPath, got {path!r}")
+    (cx, cy), R = path.centre, path.radius
+    return math.hypot(path.via[0] - (cx + R * math.sin(0.0)), path.via[1] - (cy + R * math.cos(0.0)))
 
 
 class SampledReference:

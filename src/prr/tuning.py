@@ -20,7 +20,8 @@ import numpy as np
 
 from . import params, validate
 
-__all__ = ["PRGains", "PDGains", "pr_gains", "pd_gains", "paper_pr_gains", "paper_pd_gains"]
+__all__ = ["PRGains", "PDGains", "pr_gains", "pd_gains", "paper_pr_gains", "paper_pd_gains",
+           "printed_comparison"]
 
 
 @dataclass(frozen=True)
@@ -154,6 +155,41 @@ def paper_pr_gains(design=params.PAPER_PR):
 def paper_pd_gains(design=params.PAPER_PD):
     """PD+G gains of both joints for the design choices of Section V, eq (37)."""
     return pd_gains(design.omega0, design.zeta)
+
+
+def printed_comparison(printed=params.PRINTED_GAINS):
+    """Each gain printed in Section V beside the value of the rules (39) and (37).
+
+    Parameters
+    ----------
+    printed : sequence of (label, controller, attribute, (text, text))
+        Default `prr.params.PRINTED_GAINS`; controller is "pr" or "pd".
+
+    Returns
+    -------
+    list of (str, int, str, float, bool)
+        Per gain and joint: the label, the joint (1 or 2), the printed text, the
+        computed value, and whether the value rounded to the printed digits equals it.
+
+    See Also
+    --------
+    paper_pr_gains, paper_pd_gains
+
+    Examples
+    --------
+    >>> printed_comparison([("PD+G kD", "pd", "kD", ("70", "63"))])
+    [('PD+G kD', 1, '70', 70.0, True), ('PD+G kD', 2, '63', 63.0, True)]
+    """
+    gains = {"pr": paper_pr_gains(), "pd": paper_pd_gains()}
+    rows = []
+    for label, controller, attribute, texts in printed:
+        if controller not in gains:
+            raise ValueError(f"controller must be 'pr' or 'pd', got {controller!r}")
+        for joint, text in enumerate(texts, start=1):
+            value = float(getattr(gains[controller], attribute)[joint - 1])
+            places = len(text.split(".")[1]) if "." in text else 0
+            rows.append((label, joint, text, value, round(value, places) == float(text)))
+    return rows
 
 
 def _unwrap(x):
