@@ -250,7 +250,7 @@ def test_weighted_error_at_sigma_is_a_quadratic_the_triple_root(pr_joint1):
     assert decay.weighted_fit_residual(t, e, sigma, degree=1, t_min=0.1) > 1e-2
 
 
-def test_without_the_assumed_damping_the_loop_decays_at_a_tenth_of_sigma(pr_joint1):
+def test_without_the_assumed_damping_the_loop_decays_at_under_a_tenth_of_sigma(pr_joint1):
     kP, kR, T, _, sigma = pr_joint1
     t, e = error_dynamics.response(kP, kR, T, damping=0.0, t_end=2.0, samples=8001)
     assert 0 < decay.peak_decay_rate(t, e, t_min=0.2) < 0.1 * sigma
