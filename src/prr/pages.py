@@ -83,7 +83,8 @@ def exercises(root):
     Parameters
     ----------
     root : path-like
-        The folder of `_toc.yml` (`find_root`).
+        A book's folder, as `find_root` returns it; each chapter it lists opens with
+        a label ``(name)=``.
 
     Returns
     -------
