@@ -12,7 +12,9 @@
   the plant's damping), `rightmost_mode` (the slowest root's rate and frequency) and
   `damping_for_rate` (the damping a given decay rate needs);
 * from a response: `peak_decay_rate` (a line through log|e| at its peaks) and
-  `envelope_decay_rate` (a line through the log of the running maximum of the tail).
+  `envelope_decay_rate` (a line through the log of the running maximum of the tail);
+  `weighted_fit_residual` tells whether e(t) e^{st} is a polynomial in t (a multiple
+  root at -s).
 
 References
 ----------
@@ -42,8 +44,9 @@ MAX_SAMPLED_ORDER = 1500
 computes: a few seconds here; the cost grows as the cube."""
 
 __all__ = ["MAX_SAMPLE_TIME", "MAX_SAMPLED_ORDER", "DelayRounding", "delay_rounding",
-           "achieved_decay_rate", "sampled_decay_rate", "peak_decay_rate", "envelope_decay_rate",
-           "LoopRates", "loop_rates", "rate_curves", "rightmost_mode", "damping_for_rate"]
+           "achieved_decay_rate", "sampled_decay_rate", "peak_decay_rate",
+           "envelope_decay_rate", "LoopRates", "loop_rates", "rate_curves", "rightmost_mode",
+           "damping_for_rate", "weighted_fit_residual"]
 
 
 @dataclass(frozen=True)
@@ -502,3 +505,50 @@ def damping_for_rate(kP, kR, T, rate, c_max):
     if gap(0.0) * gap(c_max) > 0:
         raise ValueError(f"rate = {rate:g} 1/s is not reached between c = 0 and c_max = {c_max:g}")
     return float(brentq(gap, 0.0, c_max))
+
+
+def weighted_fit_residual(t, e, s, degree=2, t_min=0.1):
+    """How far e(t) e^{st} is from a polynomial of `degree` in t, for t > t_min.
+
+    A root of multiplicity m at -s, dominant, makes the weighted response a polynomial
+    of degree m - 1 once the faster roots have died out: the triple root of the tuning
+    rule leaves a quadratic.
+
+    Parameters
+    ----------
+    t, e : array_like
+        Times (increasing) and response, of equal length.
+    s : float
+        The weight's exponent in 1/s (the decay rate to test).
+    degree : int
+        Degree of the fitted polynomial, >= 0.
+    t_min : float
+        Start of the fit in s; at least degree + 2 samples must lie after it.
+
+    Returns
+    -------
+    float
+        max |fit - e e^{st}| / max |e e^{st}| over t > t_min (least-squares fit).
+
+    See Also
+    --------
+    peak_decay_rate, envelope_decay_rate
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 1, 101)
+    >>> bool(weighted_fit_residual(t, (1 + t + t**2) * np.exp(-50 * t), 50.0) < 1e-12)
+    True
+    """
+    t, e = np.asarray(t, dtype=float), np.asarray(e, dtype=float)
+    if t.shape != e.shape or t.ndim != 1:
+        raise ValueError(f"t and e must be 1-D arrays of equal length, got shapes {t.shape} and {e.shape}")
+    s = float(validate.finite("s", s))
+    if not (isinstance(degree, (int, np.integer)) and degree >= 0):
+        raise ValueError(f"degree must be an integer >= 0, got {degree!r}")
+    late = t > float(validate.finite("t_min", t_min))
+    if late.sum() < degree + 2:
+        raise ValueError(f"t_min must leave at least degree + 2 = {degree + 2} samples, got {late.sum()}")
+    weighted = e[late] * np.exp(s * t[late])
+    fit = np.polyval(np.polyfit(t[late], weighted, degree), t[late])
+    return float(np.max(np.abs(fit - weighted)) / np.max(np.abs(weighted)))
