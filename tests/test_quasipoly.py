@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.special import lambertw
 
-from prr import tuning
+from prr import rootfinder, tuning
 from prr.quasipoly import QuasiPolynomial, Roots
 
 
@@ -196,21 +196,21 @@ def test_root_on_boundary_is_counted():
 def test_refines_when_candidates_miss_roots(monkeypatch):
     P = QuasiPolynomial([[0.5, 1], [3]], [0, 0.2])
     calls = []
-    original = QuasiPolynomial._candidates
+    original = rootfinder.collocation_eigenvalues
 
-    def first_empty(self, N):
+    def first_empty(P, N):
         calls.append(N)
-        return np.zeros(0, complex) if len(calls) == 1 else original(self, N)
+        return np.zeros(0, complex) if len(calls) == 1 else original(P, N)
 
-    monkeypatch.setattr(QuasiPolynomial, "_candidates", first_empty)
+    monkeypatch.setattr(rootfinder, "collocation_eigenvalues", first_empty)
     res = P.roots(-40, 10, 100)
     assert len(calls) >= 2 and res.count == res.multiplicity.sum() > 0
 
 
 def test_raises_rather_than_missing_roots(monkeypatch):
     P = QuasiPolynomial([[0.5, 1], [3]], [0, 0.2])
-    monkeypatch.setattr(QuasiPolynomial, "_candidates", lambda self, N: np.zeros(0, complex))
-    monkeypatch.setattr(QuasiPolynomial, "_subdivision_candidates", lambda self, rect, known: np.zeros(0, complex))
+    monkeypatch.setattr(rootfinder, "collocation_eigenvalues", lambda P, N: np.zeros(0, complex))
+    monkeypatch.setattr(rootfinder, "_subdivide", lambda P, box, n, disks: None)
     with pytest.raises(RuntimeError, match="argument principle counts"):
         P.roots(-40, 10, 100)
 
@@ -218,7 +218,8 @@ def test_raises_rather_than_missing_roots(monkeypatch):
 def test_roots_dataclass():
     res = QuasiPolynomial([[2, 3, 1]], [0]).roots(-5, 5, 5)
     assert isinstance(res, Roots)
-    assert np.allclose(res.expanded(), [-1, -2]) and res.rectangle == (-5.0, 5.0, 5.0)
+    assert np.allclose(res.expanded(), [-1, -2]) and res.rectangle == (-5.0, 5.0, -5.0, 5.0)
+    assert res.radius.shape == res.values.shape and np.all(res.radius > 0)
 
 
 def test_spectral_abscissa_of_constant_is_minus_infinity():
@@ -252,7 +253,7 @@ def test_rightmost_matches_lambert_w_property(a, b, tau):
 
 
 def test_subdivision_search_finds_roots_the_collocation_misses(monkeypatch):
-    monkeypatch.setattr(QuasiPolynomial, "_candidates", lambda self, N: np.zeros(0, complex))
+    monkeypatch.setattr(rootfinder, "collocation_eigenvalues", lambda P, N: np.zeros(0, complex))
     P = QuasiPolynomial([[1, 1], [-2]], [0, 1])
     res = P.roots(-2, 1, 6)
     want = lambert_roots(1, -2, 1)

@@ -1,4 +1,4 @@
-"""Retarded quasi-polynomials: evaluation, derivatives and verified roots.
+"""Retarded quasi-polynomials: the algebra (evaluation, derivatives, bounds).
 
 A retarded quasi-polynomial is
 
@@ -10,43 +10,21 @@ quasi-polynomial (20), s^2 + 2 delta nu s + nu^2 + kappa - kR e^{-sT}, are membe
 (`QuasiPolynomial.pr`); the shifted quasi-polynomial (21) is P(s - sigma), and the
 triple-root conditions under (21) are P = P' = P'' = 0 (`QuasiPolynomial.derivative`).
 
-Method
-------
-`QuasiPolynomial.roots` finds every root in a rectangle of the complex plane in three
-steps, and never returns a list it has not checked:
-
-1. *Candidates.* P is the characteristic function of the delay differential equation
-   x'(t) = A_0 x(t) + sum_j A_j x(t - tau_j) in companion form. Its infinitesimal
-   generator is discretized by Chebyshev collocation on [-tau_max, 0] (the pseudospectral
-   method of Breda, Maset and Vermiglio, used by DDE-BIFTOOL and TDS-CONTROL); the
-   eigenvalues of the collocation matrix approximate the roots, the rightmost ones with
-   spectral accuracy.
-2. *Correction.* Newton's method on P itself polishes each candidate. Candidates that
-   gather into a cluster are counted by the argument principle on a small circle; a
-   cluster of m roots that Newton cannot separate is one root of multiplicity m,
-   located as the simple root of P^(m-1) (Newton again), the best its conditioning
-   allows.
-3. *Verification.* The argument principle on the rectangle's boundary, with the phase of
-   P sampled adaptively until no step turns by more than 0.8 rad, counts the roots
-   inside. The multiplicities found must add up to that count; if not, the
-   discretization is refined (twice the collocation points, then a subdivision search),
-   and if the roots still cannot be accounted for, `RuntimeError` is raised.
-
-Neutral quasi-polynomials (a delayed term of the principal degree n), whose root
-chains approach vertical lines, are rejected with `ValueError`, as are negative or
-non-finite delays.
+This module holds what P *is*: its rows, its value and derivatives (d/ds [p e^{-s tau}] =
+(p' - tau p) e^{-s tau}), Taylor coefficients with rounding bounds, majorants
+sum_j |p_j|(|s|) e^{-tau_j Re s} that bound |P| and its rounding error, and Cauchy's
+bound on the roots to the right of a line. Values can be taken *scaled*, multiplied by
+the positive number e^{tau_k Re s} (tau_k the largest delay left of the imaginary axis,
+the smallest right of it), so that no exponential overflows however far left s lies;
+a positive factor changes neither the phase of P nor the ratios P/P' that the root
+finder uses. The roots themselves are found and certified in `prr.rootfinder`
+(`QuasiPolynomial.roots`, `rightmost`, `spectral_abscissa`, `count` call it).
 
 References
 ----------
-D. Breda, S. Maset and R. Vermiglio, "Pseudospectral differencing methods for
-characteristic roots of delay differential equations", SIAM J. Sci. Comput. 27 (2005).
 T. Vyhlidal and P. Zitek, "Mapping based algorithm for large-scale computation of
 quasi-polynomial zeros", IEEE Trans. Automat. Control 54 (2009), whose coefficient
 convention (`coefs` rows in ascending powers of s) this module follows.
-K. Engelborghs, T. Luzyanina and D. Roose, "Numerical bifurcation analysis of delay
-differential equations using DDE-BIFTOOL", ACM Trans. Math. Softw. 28 (2002).
-P. Appeltans, H. Silm and W. Michiels, "TDS-CONTROL: a MATLAB package for the
-analysis and controller-design of time-delay systems" (2023).
 W. Michiels and S.-I. Niculescu, Stability, Control, and Computation for Time-Delay
 Systems, 2nd ed., SIAM 2014, ch. 1-2 (spectral properties of retarded equations).
 
@@ -61,48 +39,18 @@ The roots of s + 1 - 2 e^{-s} are W_k(2e) - 1 on the branches k of Lambert's W:
 >>> bool(np.allclose(r, w, rtol=1e-12)), round(float(r[0].real), 6)
 (True, 0.374823)
 """
-from dataclasses import dataclass
 import cmath
 import functools
 import math
 
 import numpy as np
 
-from . import validate
+from . import rootfinder, validate
+from .rootfinder import Roots
 
 __all__ = ["QuasiPolynomial", "Roots"]
 
-_TURN = 0.8           # largest phase step (rad) accepted on a contour
-_MAX_POINTS = 1 << 17  # contour samples before the count gives up
-_GROUP = 1e-3         # relative distance under which candidates form one cluster
-
-
-@dataclass(frozen=True)
-class Roots:
-    """Roots of a quasi-polynomial in a rectangle, verified by the argument principle.
-
-    Attributes
-    ----------
-    values : ndarray of complex
-        The distinct roots, sorted by decreasing real part, then decreasing imaginary part.
-    multiplicity : ndarray of int
-        The multiplicity of each root.
-    count : int
-        The number of roots in the rectangle counted with multiplicity by the argument
-        principle; it equals ``multiplicity.sum()``.
-    rectangle : tuple of float
-        ``(re_min, re_max, im_max)``: the rectangle re_min <= Re s <= re_max,
-        |Im s| <= im_max that was searched.
-    """
-
-    values: np.ndarray
-    multiplicity: np.ndarray
-    count: int
-    rectangle: tuple
-
-    def expanded(self):
-        """The roots repeated by multiplicity, in the order of `values`."""
-        return np.repeat(self.values, self.multiplicity)
+_EPS = np.finfo(float).eps
 
 
 class QuasiPolynomial:
@@ -159,6 +107,8 @@ class QuasiPolynomial:
             merged[float(tau)] = _pad(acc, size) + _pad(r, size)
         taus = sorted(merged)
         self._set_terms(taus, [merged[tau] for tau in taus])
+        if self.is_zero:
+            raise ValueError("coefs must not be all zero")
         degrees = [r.size - 1 for r in self._rows]
         if self.neutral:
             j = next(j for j, d in enumerate(degrees) if j and d >= degrees[0])
@@ -228,12 +178,12 @@ class QuasiPolynomial:
             nz = np.flatnonzero(r)
             if nz.size:
                 terms.append((float(tau), r[: nz[-1] + 1]))
-        if not terms:
-            raise ValueError("coefs must not be all zero")
-        self._derivatives = {}
+        self.is_zero = not terms
+        if self.is_zero:        # a derivative of a polynomial; __init__ refuses it
+            terms = [(float(taus[0]), np.zeros(1, complex))]
         self._taus = np.array([t for t, _ in terms])
         self._rows = [r for _, r in terms]
-        self._real = all(not np.any(r.imag) for r in self._rows)
+        self.is_real = all(not np.any(r.imag) for r in self._rows)
         degrees = [r.size - 1 for r in self._rows]
         self.degree = max(degrees)
         self.neutral = any(d >= degrees[0] for d in degrees[1:]) or degrees[0] < self.degree
@@ -246,10 +196,10 @@ class QuasiPolynomial:
     @property
     def coefs(self):
         """The coefficient rows (ascending powers), one per delay in `delays`."""
-        return [r.real.copy() if self._real else r.copy() for r in self._rows]
+        return [r.real.copy() if self.is_real else r.copy() for r in self._rows]
 
     def __repr__(self):
-        rows = [r.real.tolist() if self._real else r.tolist() for r in self._rows]
+        rows = [r.real.tolist() if self.is_real else r.tolist() for r in self._rows]
         return f"QuasiPolynomial({rows}, {list(self.delays)})"
 
     # ------------------------------------------------------------------ evaluation
@@ -262,30 +212,96 @@ class QuasiPolynomial:
             out += term if tau == 0 else term * np.exp(-tau * s)
         return out
 
-    def _slopes(self):
-        """The rows of P' (one per delay, as the rows of P), computed once."""
-        if "slopes" not in self._derivatives:
-            self._derivatives["slopes"] = [_term_derivative(r, tau) for tau, r in zip(self._taus, self._rows)]
-        return self._derivatives["slopes"]
+    def _shift(self, x):
+        """The delay tau_k whose factor e^{tau_k Re s} keeps every scaled term <= its
+        polynomial: the largest delay for Re s < 0, the smallest otherwise."""
+        return np.where(x < 0, self._taus[-1], self._taus[0])
 
-    def _value_slope(self, s):
-        """P(s) and P'(s) together, one exponential per delay."""
+    def scaled(self, s):
+        """P(s) e^{tau_k Re s} and P'(s) e^{tau_k Re s} for an array s (see `_shift`).
+
+        The factor is a positive number, so the phase of P and the ratio P'/P are those
+        of the unscaled values; no exponential overflows, however far left s lies.
+
+        Parameters
+        ----------
+        s : array_like of complex
+
+        Returns
+        -------
+        value, slope : ndarray of complex, the shape of s
+
+        Examples
+        --------
+        >>> P = QuasiPolynomial([[1, 1], [-2]], [0, 1])    # s + 1 - 2 e^{-s}
+        >>> v, dv = P.scaled(np.array([-800.0 + 1j, -1.0 + 1j]))
+        >>> bool(np.isfinite(v).all()), bool(np.isclose(np.angle(v[1]), np.angle(P(-1.0 + 1j))))
+        (True, True)
+        """
+        s = np.asarray(s, dtype=complex)
+        x = s.real
+        shift = self._shift(x)
         f = np.zeros(s.shape, dtype=complex)
         fp = np.zeros(s.shape, dtype=complex)
-        for tau, r, dr in zip(self._taus, self._rows, self._slopes()):
-            if tau == 0:
-                f += _horner(r, s)
-                fp += _horner(dr, s)
-            else:
-                e = np.exp(-tau * s)
+        with np.errstate(over="ignore", invalid="ignore"):
+            for tau, r, dr in zip(self._taus, self._rows, self._slope_rows):
+                e = np.exp((shift - tau) * x - 1j * tau * s.imag)
                 f += _horner(r, s) * e
                 fp += _horner(dr, s) * e
         return f, fp
 
+    @functools.cached_property
+    def _slope_rows(self):
+        """The rows of P' (one per delay, as the rows of P)."""
+        return [_term_derivative(r, tau) for tau, r in zip(self._taus, self._rows)]
+
+    @functools.cached_property
+    def _scalar_rows(self):
+        """(tau, rows of P, rows of P') as Python lists in descending powers (Horner)."""
+        return [(float(tau), r[::-1].tolist(), dr[::-1].tolist())
+                for tau, r, dr in zip(self._taus, self._rows, self._slope_rows)]
+
+    def scaled_scalar(self, z):
+        """`scaled` for one Python complex z, in plain Python arithmetic (cheaper than
+        numpy for one point): (P(z) e^{tau_k Re z}, P'(z) e^{tau_k Re z}).
+
+        Parameters
+        ----------
+        z : complex
+
+        Returns
+        -------
+        value, slope : complex
+
+        Examples
+        --------
+        >>> QuasiPolynomial([[0, 0, 1]], [0]).scaled_scalar(3j)     # s^2
+        ((-9+0j), 6j)
+        """
+        x, y = z.real, z.imag
+        shift = self._taus[-1] if x < 0 else self._taus[0]
+        f = fp = 0j
+        for tau, r, dr in self._scalar_rows:
+            a = b = 0j
+            for c in r:
+                a = a * z + c
+            for c in dr:
+                b = b * z + c
+            e = cmath.exp(complex((shift - tau) * x, -tau * y)) if tau or shift else 1.0
+            f += a * e
+            fp += b * e
+        return f, fp
+
+    @functools.cached_property
+    def slope(self):
+        """P' as a QuasiPolynomial, built once (``is_zero`` when P is a constant)."""
+        return QuasiPolynomial._from_terms(self._slope_rows, self._taus)
+
     def derivative(self, k=1):
         """The k-th derivative P^(k), as a QuasiPolynomial (it may be neutral).
 
-        d/ds [p(s) e^{-s tau}] = (p'(s) - tau p(s)) e^{-s tau}.
+        d/ds [p(s) e^{-s tau}] = (p'(s) - tau p(s)) e^{-s tau}. Each derivative is built
+        once per quasi-polynomial (P^(k) is P' of P^(k-1)).
 
         Parameters
         ----------
@@ -308,13 +324,85 @@ class QuasiPolynomial:
         """
         if not (isinstance(k, (int, np.integer)) and k >= 0):
             raise ValueError(f"k must be an integer >= 0, got {k!r}")
-        if k in self._derivatives:
-            return self._derivatives[k]
-        rows = [r.copy() for r in self._rows]
+        if k == 0:
+            return QuasiPolynomial._from_terms([r.copy() for r in self._rows], self._taus)
+        P = self
         for _ in range(k):
-            rows = [_term_derivative(r, tau) for tau, r in zip(self._taus, rows)]
-        self._derivatives[k] = QuasiPolynomial._from_terms(rows, self._taus)
-        return self._derivatives[k]
+            P = P.slope
+        if P.is_zero:
+            raise ValueError(f"k: the derivative of order {k} vanishes identically")
+        return P
+
+    @functools.cached_property
+    def _abs_rows(self):
+        """|coefficients| of each row, ascending, as Python lists: the majorant's rows."""
+        return [(float(tau), np.abs(r).tolist()) for tau, r in zip(self._taus, self._rows)]
+
+    def majorant(self, z, r=0.0):
+        """A scaled bound on |P| near z: sum_j |p_j|(|z| + r) e^{-tau_j (Re z - r)},
+        times the factor e^{tau_k Re z} of `scaled_scalar` at z.
+
+        It bounds |P(s)| e^{tau_k Re z} for every |s - z| <= r, and (r = 0) it is the
+        size of the terms of P(z), the scale of its rounding error.
+
+        Parameters
+        ----------
+        z : complex
+        r : float, optional
+            Disk radius, >= 0.
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> QuasiPolynomial([[1, 1], [-2]], [0, 1]).majorant(0.0, 1.0)   # 1 + 1 + 2e
+        7.43656365691809
+        """
+        x = z.real
+        shift = self._taus[-1] if x < 0 else self._taus[0]
+        a = abs(z) + r
+        out = 0.0
+        for tau, row in self._abs_rows:
+            p = 0.0
+            for c in reversed(row):
+                p = p * a + c
+            out += p * math.exp((shift - tau) * x + tau * r)
+        return out
+
+    def taylor(self, z, order):
+        """Scaled Taylor coefficients of P at z and bounds on their rounding errors.
+
+        Parameters
+        ----------
+        z : complex
+        order : int
+            The highest k, >= 0.
+
+        Returns
+        -------
+        coefficients, errors : list of complex, list of float
+            a_k = P^(k)(z) e^{tau_k Re z} / k! for k = 0..order (the scaling of
+            `scaled_scalar`), and bounds on the rounding error of each computed a_k,
+            ``(4 n + 16) eps`` times the majorant of P^(k)/k!.
+
+        Examples
+        --------
+        >>> a, e = QuasiPolynomial([[1, 2, 1]], [0]).taylor(-1.0, 2)    # (s + 1)^2
+        >>> [complex(c) for c in a]
+        [0j, 0j, (1+0j)]
+        """
+        gamma = (4 * self.degree + 16) * _EPS
+        coefs, errors = [], []
+        P, fact = self, 1.0
+        for k in range(order + 1):
+            if k:
+                fact *= k
+                P = P.slope
+            coefs.append(P.scaled_scalar(z)[0] / fact)
+            errors.append(gamma * P.majorant(z) / fact)
+        return coefs, errors
 
     def _scale(self, s):
         """sum_j |p_j|(|s|) |e^{-s tau_j}|: the size of the terms, for relative residuals."""
@@ -325,93 +413,169 @@ class QuasiPolynomial:
             out += np.polynomial.polynomial.polyval(a, np.abs(r)) * np.exp(-tau * s.real)
         return out
 
+    @functools.cached_property
+    def monic(self):
+        """Rows a_j (length n) of s^n + sum_j a_j(s) e^{-s (tau_j - tau_0)}: P divided by
+        its leading coefficient and by e^{-s tau_0}."""
+        n = self.degree
+        lead = self._rows[0][n]
+        return [_pad(r, n + 1)[:n] / lead for r in self._rows]
+
+    def radius(self, c):
+        """A bound R with |s| <= R for every root with Re s >= c (Cauchy's bound).
+
+        On Re s >= c, |s^n| > sum_k b_k |s|^k with b_k = sum_j |a_jk| e^{-c (tau_j -
+        tau_0)} (the rows of `monic`) once |s| > R, the positive root of
+        1 = sum_k b_k R^(k - n).
+
+        Parameters
+        ----------
+        c : float
+            A real-part bound.
+
+        Returns
+        -------
+        float
+
+        Raises
+        ------
+        ValueError
+            If c is not finite, or the quasi-polynomial is neutral.
+
+        Examples
+        --------
+        >>> round(QuasiPolynomial([[4, 0, 1]], [0]).radius(-10), 6)   # s^2 + 4
+        2.0
+        """
+        self._require_retarded()
+        c = float(validate.real("c", c))
+        n = self.degree
+        taus = self._taus - self._taus[0]
+        b = np.zeros(n)
+        for tau, a in zip(taus, self.monic):
+            b += np.abs(a) * math.exp(-c * tau)
+        # R is the positive root of h(x) = 1 - sum_k b_k x^(k - n), increasing and concave
+        # on x > 0, so Newton from the lower bound max_k b_k^(1/(n - k)) climbs to it.
+        b = [(k, float(bk)) for k, bk in enumerate(b) if bk > 0]
+        if not b:
+            return 1e-12
+        x = max(bk ** (1.0 / (n - k)) for k, bk in b)
+        for _ in range(60):
+            h = 1.0 - sum(bk * x ** (k - n) for k, bk in b)
+            dh = sum((n - k) * bk * x ** (k - n - 1) for k, bk in b)
+            step = -h / dh
+            x += step
+            if step <= 1e-15 * x:
+                break
+        return x * (1 + 1e-9) + 1e-12
+
+    def _require_retarded(self):
+        if self.neutral:
+            raise ValueError("the quasi-polynomial is neutral (a delayed term has the principal degree); roots need a retarded one")
+
     # ------------------------------------------------------------------ roots
-    def roots(self, re_min, re_max, im_max):
-        """Every root in re_min <= Re s <= re_max, |Im s| <= im_max, with multiplicity.
+    def _box(self, re_min, re_max, im_max, im_min, edge_tol):
+        re_min = float(validate.real("re_min", re_min))
+        re_max = float(validate.real("re_max", re_max))
+        if not re_min < re_max:
+            raise ValueError(f"re_min must be < re_max, got re_min={re_min}, re_max={re_max}")
+        if im_min is None:
+            im_max = float(validate.positive("im_max", im_max))
+            im_min = -im_max
+        else:
+            im_max = float(validate.real("im_max", im_max))
+            im_min = float(validate.real("im_min", im_min))
+            if not im_min < im_max:
+                raise ValueError(f"im_min must be < im_max, got im_min={im_min}, im_max={im_max}")
+        edge_tol = float(validate.positive("edge_tol", edge_tol))
+        if edge_tol > 1e-9:
+            raise ValueError(f"edge_tol must be in (0, 1e-9], got {edge_tol}")
+        self._require_retarded()
+        return (re_min, re_max, im_min, im_max), edge_tol
+
+    def roots(self, re_min, re_max, im_max, *, im_min=None, edge_tol=rootfinder.EDGE_TOL):
+        """Every root in re_min <= Re s <= re_max, |Im s| <= im_max, each certified.
 
         Parameters
         ----------
         re_min, re_max : float
             Real-part bounds, re_min < re_max.
         im_max : float
-            Imaginary-part bound, > 0.
+            Imaginary-part bound, > 0 (the rectangle is |Im s| <= im_max).
+        im_min : float, optional
+            If given, the rectangle is im_min <= Im s <= im_max instead (for complex
+            coefficients, whose roots are not symmetric).
+        edge_tol : float, optional
+            How far (relative to max(1, |corners|)) an edge may move off a root lying on
+            it, in (0, 1e-9]; such a root is counted inside (`prr.rootfinder`).
 
         Returns
         -------
         Roots
-            Distinct roots with multiplicities, their sum equal to the argument-principle
-            count on the rectangle's boundary. A root within 1e-9 (relative) of the
-            boundary is counted as inside: the boundary is moved out past it.
+            Distinct roots with multiplicities and certified disks (``radius``), their
+            multiplicities adding up to the argument-principle count of the rectangle.
 
         Raises
         ------
         ValueError
-            If the bounds are not finite or not ordered, or the quasi-polynomial is neutral.
+            If a bound is not finite or not ordered, edge_tol is out of range, P is
+            neutral, or the rectangle holds more than `prr.rootfinder.MAX_ROOTS` roots.
         RuntimeError
-            If the roots found cannot be made to account for the argument-principle
-            count, or the count itself does not converge (P overflows on the boundary).
+            If a root counted cannot be certified, or a multiple root lies on an edge
+            (the message names the region).
+
+        Examples
+        --------
+        >>> res = QuasiPolynomial([[1, 1], [-2]], [0, 1]).roots(-1, 1, 1)
+        >>> res.count, res.multiplicity.tolist(), bool(res.radius[0] < 1e-13)
+        (1, [1], True)
+        """
+        box, edge_tol = self._box(re_min, re_max, im_max, im_min, edge_tol)
+        if self.degree == 0:
+            return Roots(np.zeros(0, complex), np.zeros(0, int), np.zeros(0), 0, box)
+        return rootfinder.find(self, box, edge_tol)
+
+    def _check_n(self, n):
+        if not (isinstance(n, (int, np.integer)) and n >= 1):
+            raise ValueError(f"n must be an integer >= 1, got {n!r}")
+        self._require_retarded()
+        if len(self._taus) == 1 and n > self.degree:
+            raise ValueError(f"n must be <= {self.degree}, the number of roots of this polynomial, got {n}")
+
+    def rightmost_roots(self, n=1):
+        """The rightmost distinct roots holding n roots, with multiplicities and disks.
+
+        Parameters
+        ----------
+        n : int
+            How many roots (with multiplicity), >= 1.
+
+        Returns
+        -------
+        Roots
+            The first distinct roots (by decreasing real part, then imaginary part)
+            whose multiplicities add up to at least n.
+
+        Raises
+        ------
+        ValueError
+            If n is not a positive integer, or P has fewer than n roots (a polynomial).
+        RuntimeError
+            As `roots`.
 
         Examples
         --------
         >>> from prr import tuning
         >>> g = tuning.pr_gains(50, 0.7, 196)
-        >>> res = QuasiPolynomial.pr(g.kP, g.kR, g.T, g.damping).roots(-100, 50, 150)
-        >>> res.multiplicity.tolist(), round(float(res.values[0].real), 3), res.count
-        ([3], -73.354, 3)
+        >>> r = QuasiPolynomial.pr(g.kP, g.kR, g.T, g.damping).rightmost_roots(1)
+        >>> r.multiplicity.tolist(), bool(abs(r.values[0] + g.sigma) < r.radius[0] < 1e-2)
+        ([3], True)
         """
-        re_min = float(validate.real("re_min", re_min))
-        re_max = float(validate.real("re_max", re_max))
-        im_max = float(validate.positive("im_max", im_max))
-        if not re_min < re_max:
-            raise ValueError(f"re_min must be < re_max, got re_min={re_min}, re_max={re_max}")
-        self._require_retarded()
-        return self._roots([re_min, re_max, im_max])
-
-    def _roots(self, rect, cands=None):
-        if self.degree == 0:
-            return Roots(np.zeros(0, complex), np.zeros(0, int), 0, tuple(rect))
-        size = max(abs(rect[0]), abs(rect[1]), rect[2], 1.0)
-        extent = size * float(self._taus[-1] - self._taus[0])
-        n_cheb = int(min(max(12, math.ceil(12 + 0.7 * extent)), 300))
-        plan = ([None] if cands is not None else []) + [n_cheb, 2 * n_cheb, 4 * n_cheb, "subdivide"]
-        have = np.zeros(0, complex)
-        for step in plan:
-            if step is None:
-                new = cands
-            elif step == "subdivide":
-                new = self._polish(self._subdivision_candidates(rect, have), rect)
-            else:
-                new = self._polish(self._candidates(step), rect)
-            have = np.concatenate([have, new])
-            rect = self._nudge(rect, have)
-            count = self._robust_count(rect)
-            values, mult = self._resolve(have, rect, quick=True)
-            if mult.sum() != count:    # count every cluster, singletons included
-                values, mult = self._resolve(have, rect)
-            if mult.sum() == count:
-                values, mult = self._symmetrize(values, mult)
-                order = np.lexsort((-values.imag, -values.real))
-                return Roots(values[order], mult[order], int(count), tuple(rect))
-        raise RuntimeError(
-            f"roots: the argument principle counts {count} roots in the rectangle "
-            f"re in [{rect[0]}, {rect[1]}], |im| <= {rect[2]}, but only "
-            f"{int(mult.sum())} were found")
-
-    def _symmetrize(self, values, mult):
-        """For real coefficients, make the roots exactly closed under conjugation."""
-        if not self._real:
-            return values, mult
-        upper = values.imag > 0
-        lower = values.imag < 0
-        real = ~upper & ~lower
-        if upper.sum() != lower.sum():
-            return values, mult
-        up = values[upper]
-        return (np.concatenate([values[real], up, up.conj()]),
-                np.concatenate([mult[real], mult[upper], mult[upper]]))
+        self._check_n(n)
+        return rootfinder.rightmost(self, n)
 
     def rightmost(self, n=1):
-        """The n rightmost roots, repeated by multiplicity, verified (see `roots`).
+        """The n rightmost roots, repeated by multiplicity, certified (`rightmost_roots`).
 
         Parameters
         ----------
@@ -435,32 +599,7 @@ class QuasiPolynomial:
         >>> QuasiPolynomial([[2, 3, 1]], [0]).rightmost(2)   # (s + 1)(s + 2)
         array([-1.+0.j, -2.+0.j])
         """
-        if not (isinstance(n, (int, np.integer)) and n >= 1):
-            raise ValueError(f"n must be an integer >= 1, got {n!r}")
-        self._require_retarded()
-        if len(self._taus) == 1 and n > self.degree:
-            raise ValueError(f"n must be <= {self.degree}, the number of roots of this polynomial, got {n}")
-        for N in (14, 28, 56):          # enough converged candidates to place the cut
-            eig = self._candidates(N)
-            eig = eig[np.argsort(-eig.real)][: n + 8]
-            cands = _unique(self._polish(eig, None))
-            re = np.sort(cands.real)[::-1]
-            if re.size >= n:
-                break
-        if re.size >= n:
-            below = re[re < re[n - 1] - _GROUP * max(1.0, abs(re[n - 1]))]
-            c = 0.5 * (re[n - 1] + below[0]) if below.size else re[n - 1] - max(1.0, 0.5 * abs(re[n - 1]))
-        else:
-            c = (re[-1] if re.size else 0.0) - max(1.0, 0.5 * abs(re[-1]) if re.size else 1.0)
-        for _ in range(16):
-            R = self._radius(c)
-            if R > c:
-                roots = self._roots([c, R, max(R, 1e-9)], cands).expanded()
-                if roots.size >= n:
-                    order = np.lexsort((-roots.imag, -roots.real))
-                    return roots[order][:n]
-            c -= max(1.0, 0.5 * abs(c))
-        raise RuntimeError(f"rightmost: could not isolate {n} roots")
+        return self.rightmost_roots(n).expanded()[:n]
 
     def spectral_abscissa(self):
         """max Re s over the roots of P: the (negated) decay rate of the loop.
@@ -469,6 +608,11 @@ class QuasiPolynomial:
         -------
         float
             -inf for a nonzero constant, which has no roots.
+
+        Raises
+        ------
+        ValueError
+            If P is neutral.
 
         Examples
         --------
@@ -480,15 +624,15 @@ class QuasiPolynomial:
             return -math.inf
         return float(self.rightmost(1)[0].real)
 
-    def count(self, re_min, re_max, im_max):
-        """Roots in re_min <= Re s <= re_max, |Im s| <= im_max by the argument principle.
+    def count(self, re_min, re_max, im_max, *, im_min=None, edge_tol=rootfinder.EDGE_TOL):
+        """Roots in the rectangle of `roots`, with multiplicity, by the argument principle.
 
-        The phase of P is sampled along the boundary until no step turns by more than
-        0.8 rad; the winding number is the count, multiplicities included.
+        The same rule as `roots` decides a root on an edge (counted inside), so the two
+        agree.
 
         Parameters
         ----------
-        re_min, re_max, im_max : float
+        re_min, re_max, im_max, im_min, edge_tol
             As in `roots`.
 
         Returns
@@ -498,21 +642,19 @@ class QuasiPolynomial:
         Raises
         ------
         ValueError
-            If the bounds are not finite or not ordered.
+            As `roots`.
         RuntimeError
-            If P vanishes or overflows on the boundary, or the phase does not resolve.
+            If a multiple root on an edge cannot be placed within the tolerance.
 
         Examples
         --------
         >>> QuasiPolynomial([[1, 1], [-2]], [0, 1]).count(-1, 1, 1)   # only W_0(2e) - 1
         1
         """
-        re_min = float(validate.real("re_min", re_min))
-        re_max = float(validate.real("re_max", re_max))
-        im_max = float(validate.positive("im_max", im_max))
-        if not re_min < re_max:
-            raise ValueError(f"re_min must be < re_max, got re_min={re_min}, re_max={re_max}")
-        return self._count_rectangle(re_min, re_max, im_max)
+        box, edge_tol = self._box(re_min, re_max, im_max, im_min, edge_tol)
+        if self.degree == 0:
+            return 0
+        return rootfinder.count(self, box, edge_tol)[0]
 
     def count_disk(self, center, radius):
         """Roots in the disk |s - center| < radius by the argument principle.
@@ -533,7 +675,7 @@ class QuasiPolynomial:
         ValueError
             If the radius is not positive or the centre not finite.
         RuntimeError
-            As `count`.
+            If a root lies on or very near the circle.
 
         Examples
         --------
@@ -544,356 +686,7 @@ class QuasiPolynomial:
         if not np.isfinite(center):
             raise ValueError(f"center must be finite, got {center}")
         radius = float(validate.positive("radius", radius))
-        return self._count_disk(center, radius)
-
-    def radius(self, c):
-        """A bound R with |s| <= R for every root with Re s >= c (Cauchy's bound).
-
-        Parameters
-        ----------
-        c : float
-            A real-part bound.
-
-        Returns
-        -------
-        float
-
-        Examples
-        --------
-        >>> round(QuasiPolynomial([[4, 0, 1]], [0]).radius(-10), 6)   # s^2 + 4
-        2.0
-        """
-        self._require_retarded()
-        return self._radius(float(validate.real("c", c)))
-
-    # ------------------------------------------------------------------ internals
-    def _require_retarded(self):
-        if self.neutral:
-            raise ValueError("the quasi-polynomial is neutral (a delayed term has the principal degree); roots need a retarded one")
-
-    def _monic(self):
-        """Coefficients a_j (length n) of s^n + sum_j a_j(s) e^{-s (tau_j - tau_0)}."""
-        if "monic" in self._derivatives:
-            return self._derivatives["monic"]
-        n = self.degree
-        lead = self._rows[0][n]
-        self._derivatives["monic"] = [_pad(r, n + 1)[:n] / lead for r in self._rows]
-        return self._derivatives["monic"]
-
-    def _radius(self, c):
-        """A bound R on |s| for every root with Re s >= c (Cauchy's bound)."""
-        n = self.degree
-        taus = self._taus - self._taus[0]
-        b = np.zeros(n)
-        for tau, a in zip(taus, self._monic()):
-            b += np.abs(a) * math.exp(-c * tau)
-        # R is the positive root of h(x) = 1 - sum_k b_k x^(k - n), increasing and concave
-        # on x > 0, so Newton from the lower bound max_k b_k^(1/(n - k)) climbs to it.
-        b = [(k, float(bk)) for k, bk in enumerate(b) if bk > 0]
-        if not b:
-            return 1e-12
-        x = max(bk ** (1.0 / (n - k)) for k, bk in b)
-        for _ in range(60):
-            h = 1.0 - sum(bk * x ** (k - n) for k, bk in b)
-            dh = sum((n - k) * bk * x ** (k - n - 1) for k, bk in b)
-            step = -h / dh
-            x += step
-            if step <= 1e-15 * x:
-                break
-        return x * (1 + 1e-9) + 1e-12
-
-    def _candidates(self, N):
-        """Eigenvalues of the Chebyshev collocation of the generator (N + 1 nodes)."""
-        n = self.degree
-        taus = self._taus - self._taus[0]
-        mon = self._monic()
-        if len(taus) == 1:
-            return np.roots(np.concatenate([[1.0], mon[0][::-1]]))
-        tmax = taus[-1]
-        x, w, DI = _collocation(N, n)
-        dtype = float if self._real else complex
-        mon = [a.real for a in mon] if self._real else mon
-        A = np.zeros(((N + 1) * n, (N + 1) * n), dtype=dtype)
-        A[n:, :] = DI * (2.0 / tmax)                 # theta = tmax (x - 1) / 2
-        A[: n - 1, 1:n] = np.eye(n - 1)              # companion form of the undelayed part
-        A[n - 1, :n] = -mon[0]
-        for tau, a in zip(taus[1:], mon[1:]):
-            xt = 2 * (-tau) / tmax + 1                 # node coordinate of theta = -tau
-            hit = np.abs(x - xt) < 1e-14
-            if hit.any():
-                ell = hit.astype(float)
-            else:
-                ell = w / (xt - x)
-                ell /= ell.sum()
-            A[n - 1, :] -= np.outer(ell, a).ravel()    # x(-tau) by barycentric interpolation
-        return np.linalg.eigvals(A)
-
-    def _polish(self, z, rect):
-        """Newton on P from each candidate; keep those that converge (near `rect`)."""
-        z = np.asarray(z, dtype=complex)
-        if rect is not None:
-            re_min, re_max, im_max = rect
-            pad = 0.25 * max(re_max - re_min, im_max) + 1.0
-            keep = (z.real > re_min - pad) & (z.real < re_max + pad) & (np.abs(z.imag) < im_max + pad)
-            z = z[keep]
-        if z.size == 0:
-            return z
-        z = np.array([zi for zi, ok in map(self._newton, z.tolist()) if ok], dtype=complex)
-        with np.errstate(all="ignore"):
-            resid = np.abs(self(z)) / self._scale(z)
-        ok = np.isfinite(resid) & (resid < 1e-9)
-        z = z[ok]
-        if self._real:
-            z = np.where(np.abs(z.imag) < 1e-13 * np.maximum(1.0, np.abs(z)), z.real + 0j, z)
-        return z
-
-    def _nudge(self, rect, z):
-        """Move a rectangle edge out past any root lying on it (within 1e-9 relative)."""
-        re_min, re_max, im_max = rect
-        tol = 1e-9 * max(abs(re_min), abs(re_max), im_max, 1.0)
-        for _ in range(3):
-            moved = False
-            if np.any(np.abs(z.real - re_min) < tol):
-                re_min -= 100 * tol
-                moved = True
-            if np.any(np.abs(z.real - re_max) < tol):
-                re_max += 100 * tol
-                moved = True
-            if np.any(np.abs(np.abs(z.imag) - im_max) < tol):
-                im_max += 100 * tol
-                moved = True
-            if not moved:
-                break
-        return [re_min, re_max, im_max]
-
-    def _winding(self, path, n0=256):
-        """Winding number of P around 0 along the closed path z(t), t in [0, 1].
-
-        A segment is split until the phase turns by at most 0.8 rad along it and
-        |z_b - z_a| max(|P'/P|) at its ends is at most 0.8, so that a root near the
-        middle of a segment cannot hide a whole turn.
-        """
-        t = np.linspace(0.0, 1.0, n0 + 1)
-        z = path(t)
-        with np.errstate(all="ignore"):
-            v, dv = self._value_slope(z)
-            L = np.abs(dv / v)
-        while True:
-            if not (np.all(np.isfinite(v)) and np.all(np.isfinite(L))) or np.any(v == 0):
-                raise RuntimeError("roots: P is zero or not finite on the contour; move the rectangle")
-            turn = np.angle(v[1:] / v[:-1])
-            h = np.abs(np.diff(z))
-            bad = np.flatnonzero((np.abs(turn) > _TURN) | (h * np.maximum(L[1:], L[:-1]) > _TURN))
-            if bad.size == 0:
-                total = turn.sum() / (2 * np.pi)
-                k = round(total)
-                if abs(total - k) > 1e-3:
-                    raise RuntimeError(f"roots: the argument principle gave a non-integer count {total}")
-                return int(k)
-            tiny = h[bad] < 1e-13 * np.maximum(1.0, np.abs(z[bad]))
-            if t.size + bad.size > _MAX_POINTS or tiny.any():
-                raise RuntimeError("roots: the phase of P on the contour did not resolve; a root lies on or very near the boundary")
-            tm = 0.5 * (t[bad] + t[bad + 1])
-            zm = path(tm)
-            with np.errstate(all="ignore"):
-                vm, dvm = self._value_slope(zm)
-                Lm = np.abs(dvm / vm)
-            t = np.insert(t, bad + 1, tm)
-            z = np.insert(z, bad + 1, zm)
-            v = np.insert(v, bad + 1, vm)
-            L = np.insert(L, bad + 1, Lm)
-
-    def _robust_count(self, rect):
-        """Count on `rect`; if a root sits too close to the boundary for the phase to
-        resolve, move the edges out a little (in place) and count again."""
-        for attempt in range(4):
-            try:
-                return self._count_rectangle(*rect)
-            except RuntimeError:
-                if attempt == 3:
-                    raise
-                size = max(abs(rect[0]), abs(rect[1]), rect[2], 1.0)
-                step = 10.0 ** (attempt - 6) * size * math.pi      # an irrational-looking shift
-                rect[0] -= step
-                rect[1] += step
-                rect[2] += step
-
-    def _count_rectangle(self, re_min, re_max, im_max):
-        corners = np.array([complex(re_max, -im_max), complex(re_max, im_max),
-                            complex(re_min, im_max), complex(re_min, -im_max)])
-        lengths = np.abs(np.diff(np.append(corners, corners[0])))
-        cum = np.concatenate([[0.0], np.cumsum(lengths)]) / lengths.sum()
-
-        def path(t):
-            i = np.clip(np.searchsorted(cum, t, side="right") - 1, 0, 3)
-            u = (t - cum[i]) / (cum[i + 1] - cum[i])
-            return corners[i] + u * (corners[(i + 1) % 4] - corners[i])
-
-        return self._winding(path)
-
-    def _count_disk(self, center, radius):
-        return self._winding(lambda t: center + radius * np.exp(2j * np.pi * t), n0=64)
-
-    def _resolve(self, z, rect, quick=False):
-        """Distinct roots inside `rect` with multiplicities, from polished candidates.
-
-        With `quick`, a lone candidate is taken as a simple root without a disk count
-        (the rectangle count still checks the total)."""
-        re_min, re_max, im_max = rect
-        z = z[(z.real >= re_min) & (z.real <= re_max) & (np.abs(z.imag) <= im_max)]
-        z = z[np.lexsort((z.imag, z.real))].tolist()
-        groups = []
-        for zi in z:
-            for g in groups:
-                if min(abs(zj - zi) for zj in g) < _GROUP * max(1.0, abs(zi)):
-                    g.append(zi)
-                    break
-            else:
-                groups.append([zi])
-        values, mult = [], []
-        for g in groups:
-            if quick and len(g) == 1:
-                values.append(g[0])
-                mult.append(1)
-                continue
-            g = np.asarray(g)
-            c = g.mean()
-            spread = np.max(np.abs(g - c))
-            r = max(4 * spread, _GROUP * max(1.0, abs(c)))
-            m = self._count_disk(c, r)
-            if m <= 0:
-                continue
-            if m == 1:
-                values.append(g[np.argmin(np.abs(self(g)))])
-                mult.append(1)
-                continue
-            zm, ok = self.derivative(m - 1)._newton(complex(c))
-            if not (ok and abs(zm - c) <= r):
-                zm = c
-            pts = self._distinct(g, m)
-            if len(pts) == m:
-                dist = np.abs(pts[:, None] - pts[None, :])
-                np.fill_diagonal(dist, np.inf)
-                if dist.min() > 10 * self._cluster_radius(zm, m):
-                    values += list(pts)
-                    mult += [1] * m
-                    continue
-            if self._real and abs(zm.imag) < 1e-9 * max(1.0, abs(zm)):
-                zm = complex(zm.real, 0.0)
-            values.append(zm)
-            mult.append(m)
-        return np.asarray(values, dtype=complex), np.asarray(mult, dtype=int)
-
-    def _cluster_radius(self, z, m, eta=1e-13):
-        """How far rounding at relative level eta spreads an m-fold root at z."""
-        dm = abs(complex(self.derivative(m)(z)))
-        if dm == 0:
-            return math.inf
-        return (math.factorial(m) * eta * float(self._scale(z)) / dm) ** (1.0 / m)
-
-    def _distinct(self, g, m):
-        out = []
-        for zi in g[np.argsort(np.abs(self(g)))]:
-            if all(abs(zi - o) > 1e-9 * max(1.0, abs(zi)) for o in out):
-                out.append(zi)
-        return np.asarray(out[:m], dtype=complex)
-
-    def _newton(self, z, iters=40):
-        """Newton on P from one start z: (the last iterate, whether it converged).
-
-        It stops when the step reaches rounding level, or stalls below 1e-5 (relative)
-        without halving, as it does at a multiple root; a step still above 1e-3 after six
-        iterations, or a non-finite one, counts as not converged. Plain Python complex
-        arithmetic: for one point it is far cheaper than numpy calls.
-        """
-        if "scalar" not in self._derivatives:
-            self._derivatives["scalar"] = [
-                (float(tau), r[::-1].tolist(), dr[::-1].tolist())
-                for tau, r, dr in zip(self._taus, self._rows, self._slopes())]
-        terms = self._derivatives["scalar"]
-        last = math.inf
-        for it in range(iters):
-            f = fp = 0j
-            try:
-                for tau, r, dr in terms:
-                    a = b = 0j
-                    for c in r:
-                        a = a * z + c
-                    for c in dr:
-                        b = b * z + c
-                    e = cmath.exp(-tau * z) if tau else 1.0
-                    f += a * e
-                    fp += b * e
-                step = f / fp
-            except (OverflowError, ZeroDivisionError):
-                return z, False
-            if not cmath.isfinite(step):
-                return z, False
-            z -= step
-            size, scale = abs(step), max(1.0, abs(z))
-            if size <= 4e-16 * scale or (size >= 0.5 * last and size < 1e-5 * scale):
-                return z, True
-            if it >= 6 and size > 1e-3 * scale:
-                return z, False
-            last = size
-        return z, True
-
-    def _subdivision_candidates(self, rect, known, depth=4):
-        """Starting points from boxes whose argument-principle count exceeds the roots known."""
-        re_min, re_max, im_max = rect
-        boxes = [(re_min, re_max, -im_max, im_max)]
-        starts = []
-        for _ in range(depth):
-            nxt = []
-            for a, b, c, d in boxes:
-                inside = known[(known.real >= a) & (known.real <= b) & (known.imag >= c) & (known.imag <= d)]
-                try:
-                    cnt = self._count_box(a, b, c, d)
-                except RuntimeError:
-                    cnt = len(inside) + 1
-                if cnt > len(inside):
-                    # split off-centre, so that no edge runs along the real axis
-                    xm, ym = a + 0.4871 * (b - a), c + 0.5129 * (d - c)
-                    nxt += [(a, xm, c, ym), (xm, b, c, ym), (a, xm, ym, d), (xm, b, ym, d)]
-                    gx, gy = np.meshgrid(np.linspace(a, b, 6), np.linspace(c, d, 6))
-                    starts.append((gx + 1j * gy).ravel())
-            boxes = nxt
-        return np.concatenate(starts) if starts else np.zeros(0, complex)
-
-    def _count_box(self, a, b, c, d):
-        corners = np.array([complex(b, c), complex(b, d), complex(a, d), complex(a, c)])
-
-        def path(t):
-            i = np.minimum((t * 4).astype(int), 3)
-            u = t * 4 - i
-            return corners[i] + u * (corners[(i + 1) % 4] - corners[i])
-
-        return self._winding(path, n0=128)
-
-
-@functools.lru_cache(maxsize=32)
-def _collocation(N, n):
-    """Chebyshev nodes x_i = cos(pi i / N), barycentric weights, and D[1:] kron I_n."""
-    x = np.cos(np.pi * np.arange(N + 1) / N)
-    c = np.ones(N + 1)
-    c[0] = c[-1] = 2.0
-    c *= (-1.0) ** np.arange(N + 1)
-    X = x[:, None] - x[None, :]
-    D = np.outer(c, 1 / c) / (X + np.eye(N + 1))
-    D -= np.diag(D.sum(axis=1))                      # Trefethen, Spectral Methods in MATLAB
-    w = (-1.0) ** np.arange(N + 1)
-    w[0] *= 0.5
-    w[-1] *= 0.5
-    return x, w, np.kron(D[1:, :], np.eye(n))
-
-
-def _unique(z, rtol=1e-10):
-    """z without entries within rtol (relative) of an earlier one: Newton's duplicates."""
-    out = []
-    for zi in z[np.argsort(-z.real)]:
-        if all(abs(zi - o) > rtol * max(1.0, abs(zi)) for o in out):
-            out.append(zi)
-    return np.asarray(out, dtype=complex)
+        return rootfinder.count_disk(self, center, radius)
 
 
 def _horner(r, s):
