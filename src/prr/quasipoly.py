@@ -164,11 +164,14 @@ class QuasiPolynomial:
                                 np.array([-kR], dtype=complex)], [0.0, T])
 
     @classmethod
-    def _from_terms(cls, rows, taus):
+    def _from_terms(cls, rows, taus, span=None):
         """From complex rows already checked by __init__ (finite, one per distinct delay,
-        ascending): skips the checks, which cost more than the roots of a small P."""
+        ascending): skips the checks, which cost more than the roots of a small P.
+        `span`, the (least, largest) delay of the scaling, is inherited by derivatives."""
         obj = cls.__new__(cls)
         obj._set_terms(taus, rows)
+        if span is not None:
+            obj._span = span
         return obj
 
     def _set_terms(self, taus, rows):
@@ -183,6 +186,7 @@ class QuasiPolynomial:
             terms = [(float(taus[0]), np.zeros(1, complex))]
         self._taus = np.array([t for t, _ in terms])
         self._rows = [r for _, r in terms]
+        self._span = (float(self._taus[0]), float(self._taus[-1]))
         self.is_real = all(not np.any(r.imag) for r in self._rows)
         degrees = [r.size - 1 for r in self._rows]
         self.degree = max(degrees)
@@ -202,6 +206,65 @@ class QuasiPolynomial:
         rows = [r.real.tolist() if self.is_real else r.tolist() for r in self._rows]
         return f"QuasiPolynomial({rows}, {list(self.delays)})"
 
+    def __mul__(self, other):
+        """The product P Q: rows convolved, delays added.
+
+        Parameters
+        ----------
+        other : QuasiPolynomial
+
+        Returns
+        -------
+        QuasiPolynomial
+
+        Raises
+        ------
+        TypeError
+            If other is not a QuasiPolynomial.
+
+        Examples
+        --------
+        >>> QuasiPolynomial([[1, 1]], [0]) * QuasiPolynomial([[0, 1], [2]], [0, 1])
+        QuasiPolynomial([[0.0, 1.0, 1.0], [2.0, 2.0]], [0.0, 1.0])
+        """
+        if not isinstance(other, QuasiPolynomial):
+            return NotImplemented
+        rows, taus = [], []
+        for tau, r in zip(self._taus, self._rows):
+            for sig, q in zip(other._taus, other._rows):
+                rows.append(np.convolve(r, q))
+                taus.append(tau + sig)
+        return QuasiPolynomial(rows, taus)
+
+    def __pow__(self, k):
+        """P^k for an integer k >= 1 (repeated `__mul__`).
+
+        Parameters
+        ----------
+        k : int
+            >= 1.
+
+        Returns
+        -------
+        QuasiPolynomial
+
+        Raises
+        ------
+        ValueError
+            If k is not an integer >= 1.
+
+        Examples
+        --------
+        >>> QuasiPolynomial([[1, 1]], [0]) ** 2
+        QuasiPolynomial([[1.0, 2.0, 1.0]], [0.0])
+        """
+        if not (isinstance(k, (int, np.integer)) and k >= 1):
+            raise ValueError(f"k must be an integer >= 1, got {k!r}")
+        out = self
+        for _ in range(k - 1):
+            out = out * self
+        return out
+
     # ------------------------------------------------------------------ evaluation
     def __call__(self, s):
         """P(s) for a scalar or an array of complex s (same shape)."""
@@ -215,7 +278,7 @@ class QuasiPolynomial:
     def _shift(self, x):
         """The delay tau_k whose factor e^{tau_k Re s} keeps every scaled term <= its
         polynomial: the largest delay for Re s < 0, the smallest otherwise."""
-        return np.where(x < 0, self._taus[-1], self._taus[0])
+        return np.where(x < 0, self._span[1], self._span[0])
 
     def scaled(self, s):
         """P(s) e^{tau_k Re s} and P'(s) e^{tau_k Re s} for an array s (see `_shift`).
@@ -279,7 +342,7 @@ class QuasiPolynomial:
         ((-9+0j), 6j)
         """
         x, y = z.real, z.imag
-        shift = self._taus[-1] if x < 0 else self._taus[0]
+        shift = self._span[1] if x < 0 else self._span[0]
         f = fp = 0j
         for tau, r, dr in self._scalar_rows:
             a = b = 0j
@@ -295,7 +358,7 @@ class QuasiPolynomial:
     @functools.cached_property
     def slope(self):
         """P' as a QuasiPolynomial, built once (``is_zero`` when P is a constant)."""
-        return QuasiPolynomial._from_terms(self._slope_rows, self._taus)
+        return QuasiPolynomial._from_terms(self._slope_rows, self._taus, self._span)
 
     def derivative(self, k=1):
         """The k-th derivative P^(k), as a QuasiPolynomial (it may be neutral).
@@ -325,7 +388,7 @@ class QuasiPolynomial:
         if not (isinstance(k, (int, np.integer)) and k >= 0):
             raise ValueError(f"k must be an integer >= 0, got {k!r}")
         if k == 0:
-            return QuasiPolynomial._from_terms([r.copy() for r in self._rows], self._taus)
+            return QuasiPolynomial._from_terms([r.copy() for r in self._rows], self._taus, self._span)
         P = self
         for _ in range(k):
             P = P.slope
@@ -361,7 +424,7 @@ class QuasiPolynomial:
         7.43656365691809
         """
         x = z.real
-        shift = self._taus[-1] if x < 0 else self._taus[0]
+        shift = self._span[1] if x < 0 else self._span[0]
         a = abs(z) + r
         out = 0.0
         for tau, row in self._abs_rows:

@@ -78,13 +78,14 @@ import numpy as np
 
 __all__ = ["Roots", "find", "rightmost", "count", "count_disk", "certify", "Certificate",
            "EDGE_TOL", "MAX_ROOTS", "MAX_MULTIPLICITY", "MAX_CONTOUR_POINTS",
-           "COLLOCATION_MAX", "SEPARABLE"]
+           "COLLOCATION_MAX", "COLLOCATION_SIZE", "SEPARABLE"]
 
 EDGE_TOL = 1e-9             # largest relative move of a rectangle edge off a root on it
 MAX_ROOTS = 20000           # refuse rectangles estimated or counted to hold more roots
 MAX_MULTIPLICITY = 12       # the largest multiplicity (cluster size) certified
 MAX_CONTOUR_POINTS = 1 << 21  # samples of one contour before the count is refused
 COLLOCATION_MAX = 160       # above this count, candidates come from subdivision only
+COLLOCATION_SIZE = 480      # largest collocation matrix (rows) tried for candidates
 SEPARABLE = 8.0             # a cluster wider than this times its rounding radius is split
 _TURN = 0.8                 # largest phase step (rad) accepted on a contour
 _EPS = np.finfo(float).eps
@@ -360,11 +361,14 @@ class _Taylor:
         return Q.majorant(self.z, r) * r ** (K + 1) / math.factorial(K + 1)
 
     def passes(self, m, r, K):
-        lhs = (abs(self.a[m]) - self.e[m]) * r**m
-        rhs = self.tail(K, r)
-        for k in range(K + 1):
-            if k != m:
-                rhs += (abs(self.a[k]) + self.e[k]) * r**k
+        try:
+            lhs = (abs(self.a[m]) - self.e[m]) * r**m
+            rhs = self.tail(K, r)
+            for k in range(K + 1):
+                if k != m:
+                    rhs += (abs(self.a[k]) + self.e[k]) * r**k
+        except OverflowError:
+            return False
         return lhs > rhs
 
     def radius(self, m, r_max=math.inf):
@@ -389,7 +393,9 @@ class _Taylor:
 
 
 def _certify_at(P, z, r_max=math.inf, m_max=MAX_MULTIPLICITY):
-    """(m, r, rounding radius) for the smallest m with a certificate at z, or None."""
+    """(m, r, rounding radius) for the smallest m with a certificate at z, or None.
+    Radii stay below a quarter of max(1, |z|)."""
+    r_max = min(r_max, 0.25 * max(1.0, abs(z)))
     T = _Taylor(P, z)
     for m in range(1, m_max + 1):
         r, noise = T.radius(m, r_max)
@@ -705,8 +711,10 @@ def find(P, box, edge_tol=EDGE_TOL, candidates=None):
             _seed(P, disks, candidates, searched)
         if disks.total(searched) != n and n <= COLLOCATION_MAX and P.degree > 0:
             extent = _size(searched) * (P.delays[-1] - P.delays[0])
-            N = int(min(max(12, math.ceil(12 + 0.7 * extent)), 300))
+            N = int(max(12, math.ceil(12 + 0.7 * extent)))
             for NN in (N, 2 * N):
+                if NN * P.degree > COLLOCATION_SIZE:
+                    break
                 _seed(P, disks, collocation_eigenvalues(P, NN), searched)
                 if disks.total(searched) == n or len(P.delays) == 1:
                     break
@@ -716,6 +724,14 @@ def find(P, box, edge_tol=EDGE_TOL, candidates=None):
     found = sum(c.multiplicity for c in certs)
     if found != n:
         a, b, c, d = searched
+        for cert in disks.certificates():
+            z, r = cert.center, cert.radius
+            near = min(abs(z.real - a), abs(z.real - b), abs(z.imag - c), abs(z.imag - d))
+            if near < r and a - r <= z.real <= b + r and c - r <= z.imag <= d + r:
+                raise RuntimeError(
+                    f"roots: the disk |s - ({z:.12g})| < {r:.3g} of {cert.multiplicity} roots "
+                    f"crosses the edge of the rectangle re in [{a}, {b}], im in [{c}, {d}]; "
+                    "the edge cannot be placed on either side of them; move it")
         raise RuntimeError(f"roots: the argument principle counts {n} roots in the rectangle "
                            f"re in [{a}, {b}], im in [{c}, {d}], but {found} were certified")
     return _result(P, certs, n, searched)
