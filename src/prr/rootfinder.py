@@ -361,15 +361,22 @@ class _Taylor:
         return Q.majorant(self.z, r) * r ** (K + 1) / math.factorial(K + 1)
 
     def passes(self, m, r, K):
+        """Rouche's inequality for m roots on |s - z| = r, with the Taylor terms up to
+        order K explicit and more terms taken while the majorant tail decides it."""
         try:
             lhs = (abs(self.a[m]) - self.e[m]) * r**m
-            rhs = self.tail(K, r)
-            for k in range(K + 1):
-                if k != m:
-                    rhs += (abs(self.a[k]) + self.e[k]) * r**k
+            rhs = sum((abs(self.a[k]) + self.e[k]) * r**k for k in range(K + 1) if k != m)
+            for K in range(K, K + 8):
+                tail = self.tail(K, r)
+                if lhs > rhs + tail:
+                    return True
+                if lhs <= rhs or tail < 1e-3 * lhs:
+                    return False
+                self.upto(K + 1)
+                rhs += (abs(self.a[K + 1]) + self.e[K + 1]) * r ** (K + 1)
         except OverflowError:
-            return False
-        return lhs > rhs
+            pass
+        return False
 
     def radius(self, m, r_max=math.inf):
         """The smallest tried radius <= r_max with a certificate for m roots, or None;
