@@ -651,3 +651,31 @@ def resolution_sweep(counts, values, ylabel):
 
 __all__ += ["BENCH_COLORS", "bench_errors", "bench_torques", "torque_spectra", "isi_curves",
             "decay_vs_damping", "damping_responses", "resolution_sweep"]
+
+
+@styled
+def root_certificates(panels, center, half_width):
+    """Certified root disks (`prr.rootfinder`): one panel per ``(title, roots)``.
+
+    Each root of a `prr.quasipoly.Roots` is drawn as a dot at its centre with its disk
+    |s - value| < radius to scale, labelled with its multiplicity m and radius r; the
+    window is ``center +- half_width`` in both directions, equal aspect.
+    """
+    fig, axes = figure(1, len(panels), width=4.4 * len(panels), height=4.2)
+    axes = np.atleast_1d(axes)
+    for ax, (title, roots) in zip(axes, panels):
+        for z, m, r in zip(roots.values, roots.multiplicity, roots.radius):
+            color = COLORS["pr"] if m > 1 else COLORS["pd"]
+            ax.add_patch(plt.Circle((z.real, z.imag), r, fill=True, alpha=0.25, color=color, lw=0))
+            ax.add_patch(plt.Circle((z.real, z.imag), r, fill=False, color=color, lw=1.0))
+            ax.plot([z.real], [z.imag], "o", color=color, ms=3)
+            ax.annotate(f"m = {m}, r = {r:.1e}", (z.real, z.imag), xytext=(6, 6 if z.imag >= 0 else -12),
+                        textcoords="offset points", fontsize=8, color=color)
+        ax.set_xlim(center.real - half_width, center.real + half_width)
+        ax.set_ylim(center.imag - half_width, center.imag + half_width)
+        ax.set_aspect("equal")
+        ax.set(xlabel="Re s [1/s]", ylabel="Im s [rad/s]", title=title)
+    return fig
+
+
+__all__ += ["root_certificates"]

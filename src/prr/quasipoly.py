@@ -447,8 +447,8 @@ class QuasiPolynomial:
         -------
         coefficients, errors : list of complex, list of float
             a_k = P^(k)(z) e^{tau_k Re z} / k! for k = 0..order (the scaling of
-            `scaled_scalar`), and bounds on the rounding error of each computed a_k,
-            ``(4 n + 16) eps`` times the majorant of P^(k)/k!.
+            `scaled_scalar`), and bounds on the rounding error of each computed a_k
+            (`rounding_error` of P^(k), over k!).
 
         Examples
         --------
@@ -456,7 +456,6 @@ class QuasiPolynomial:
         >>> [complex(c) for c in a]
         [0j, 0j, (1+0j)]
         """
-        gamma = (4 * self.degree + 16) * _EPS
         coefs, errors = [], []
         P, fact = self, 1.0
         for k in range(order + 1):
@@ -464,8 +463,33 @@ class QuasiPolynomial:
                 fact *= k
                 P = P.slope
             coefs.append(P.scaled_scalar(z)[0] / fact)
-            errors.append(gamma * P.majorant(z) / fact)
+            errors.append(P.rounding_error(z) / fact)
         return coefs, errors
+
+    def rounding_error(self, z):
+        """A bound on the rounding error of `scaled_scalar` (the value) at z.
+
+        ``(2 n + 2 J + 6 + 2 tau_max |z|) eps`` times `majorant` at z, for degree n and
+        J delays: Horner's bound 2 n u per term (Higham, Accuracy and Stability of
+        Numerical Algorithms, ch. 5), the sum over the delays, complex products, and the
+        exponent's argument tau |z| rounded.
+
+        Parameters
+        ----------
+        z : complex
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> P = QuasiPolynomial([[1, 1], [-2]], [0, 1])
+        >>> bool(0 < P.rounding_error(0.5 + 1j) < 1e-13)
+        True
+        """
+        gamma = (2 * self.degree + 2 * len(self._taus) + 6 + 2 * self._span[1] * abs(z)) * _EPS
+        return gamma * self.majorant(z)
 
     def _scale(self, s):
         """sum_j |p_j|(|s|) |e^{-s tau_j}|: the size of the terms, for relative residuals."""

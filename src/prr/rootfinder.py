@@ -338,7 +338,6 @@ class _Taylor:
         self.P, self.z = P, complex(z)
         self.a, self.e = [], []
         self._fact = 1.0
-        self._gamma = (4 * P.degree + 16) * _EPS
         self._derivs = [P]
 
     def _derivative(self, k):
@@ -353,7 +352,7 @@ class _Taylor:
                 self._fact *= k
             Q = self._derivative(k)
             self.a.append(Q.scaled_scalar(self.z)[0] / self._fact)
-            self.e.append(self._gamma * Q.majorant(self.z) / self._fact)
+            self.e.append(Q.rounding_error(self.z) / self._fact)
 
     def tail(self, K, r):
         """Bound on |sum_{k > K} a_k (s - z)^k| for |s - z| = r."""
@@ -390,7 +389,7 @@ class _Taylor:
         noise = max([(self.e[k] / den) ** (1.0 / (m - k)) for k in range(m)] + [0.0])
         floor = 1e-15 * max(1.0, abs(self.z))
         base = max(rho, 0.5 * floor)
-        for f in (2.0, 3.0, 5.0, 10.0):
+        for f in (1.25, 1.6, 2.0, 3.0, 5.0, 10.0):
             r = f * base
             if r > r_max:
                 break
