@@ -1,4 +1,4 @@
-"""Speed of the root finder, the sigma-region maps and the dashboard (issue 3 targets).
+"""Speed of the root finder, the sigma-region maps and the dashboard (issue 3 and 10 targets).
 
 Each figure is the median over repeats, printed beside its target; `main()` returns
 one boolean per target met.
@@ -49,6 +49,17 @@ def main():
     T = np.linspace(0, 2.3 * opt.T, 200)
     ok.append(_line("200 x 200 spectral-abscissa map", _median_time(
         lambda: sigma.spectral_abscissa_map(kP, d, kR, T), 3), "s", 3))
+
+    # 2b. every root of s + 1 - 2 e^{-s} with Re in [-12, 2], |Im| <= 1e4 (issue 10)
+    many = QuasiPolynomial([[1, 1], [-2]], [0, 1])
+    t0 = time.perf_counter()
+    res = many.roots(-12, 2, 1e4)
+    ok.append(_line(f"thousand-root rectangle ({res.count} roots, certified)",
+                    time.perf_counter() - t0, "s", 10))
+
+    # 2c. roots of the design polynomial with certificates (issue 10)
+    ok.append(_line("roots of the design polynomial with certificates", 1e3 * _median_time(
+        lambda: QuasiPolynomial.pr(kP, opt.kR, opt.T, d).roots(-3 * opt.sigma, 200, 600), 7), "ms", 20))
 
     # 3. analytic boundaries for one sigma
     ok.append(_line("analytic boundaries, one sigma", 1e3 * _median_time(

@@ -46,10 +46,14 @@ def truth_of(factors, box):
     return np.array(roots, dtype=complex), np.array(mult, dtype=int)
 
 
-def assert_certified(res, roots, mult):
+def assert_certified(res, roots, mult, simple_rtol=None):
     """Every true root in exactly one disk; every disk's true multiplicity as reported;
-    disks disjoint; the count that of the oracle."""
+    disks disjoint; the count that of the oracle; and, with `simple_rtol`, every simple
+    root's radius below simple_rtol max(1, |root|) (near its rounding limit)."""
     assert isinstance(res, Roots)
+    if simple_rtol is not None:
+        simple = res.multiplicity == 1
+        assert np.all(res.radius[simple] < simple_rtol * np.maximum(1, np.abs(res.values[simple])))
     assert res.count == mult.sum() == res.multiplicity.sum()
     assert res.values.shape == res.multiplicity.shape == res.radius.shape
     assert np.all(res.radius > 0)
@@ -82,7 +86,7 @@ def test_class1_root_at_zero_is_found_and_certified(k):
     box = (-3.0, 2.0, -40.0, 40.0)
     roots, mult = truth_of([(1, -2, 1.0, 1)], box)
     roots, mult = np.append(roots, 0), np.append(mult, k)
-    assert_certified(search(P, box), roots, mult)
+    assert_certified(search(P, box), roots, mult, simple_rtol=1e-12)
 
 
 def test_class1_rightmost_and_spectral_abscissa_at_zero():
@@ -258,7 +262,7 @@ def test_class7_a_thousand_roots(tau, im):
     roots, mult = truth_of([(1, b, tau, 1)], box)
     res = search(factor(1, b, tau), box)
     assert res.count > 600
-    assert_certified(res, roots, mult)
+    assert_certified(res, roots, mult, simple_rtol=1e-10)
 
 
 def test_class7_too_many_roots_are_refused_with_the_estimate():
@@ -272,7 +276,7 @@ def test_class8_mixed_scales():
     box = (-700.0, 2.0, -20.0, 20.0)
     roots, mult = truth_of(f, box)
     assert roots.real.min() < -650 and roots.real.max() > 0
-    assert_certified(search(product(f), box), roots, mult)
+    assert_certified(search(product(f), box), roots, mult, simple_rtol=1e-12)
 
 
 # ---------------------------------------------------------------------- class 9: far left
@@ -281,14 +285,14 @@ def test_class9_far_left_rectangles_do_not_overflow(box):
     P = QuasiPolynomial([[800, 1]], [0]) * factor(1, -2)       # (s + 800)(s + 1 - 2e^{-s})
     roots, mult = truth_of([(1, -2, 1.0, 1)], box)
     roots, mult = np.append(roots, -800), np.append(mult, 1)
-    assert_certified(search(P, box), roots, mult)
+    assert_certified(search(P, box), roots, mult, simple_rtol=1e-12)
 
 
 # ---------------------------------------------------------------------- API
 def test_asymmetric_rectangle_for_complex_coefficients():
     box = (-4.0, 2.0, -5.0, 30.0)
     roots, mult = truth_of([(1 + 0.5j, -2 + 1j, 1.0, 1)], box)
-    assert_certified(search(factor(1 + 0.5j, -2 + 1j), box), roots, mult)
+    assert_certified(search(factor(1 + 0.5j, -2 + 1j), box), roots, mult, simple_rtol=1e-12)
 
 
 def test_rightmost_roots_carry_multiplicities_and_radii():

@@ -441,6 +441,12 @@ def certify(P, z, r_max=math.inf):
     if found is None:
         return []
     m, r, noise = found
+    if m == 1 and r > 4 * noise:          # a start not yet converged: polish, certify again
+        c = _newton(P, z)
+        if c is not None and abs(c - z) < r:
+            again = _certify_at(P, c, r, 1)
+            if again is not None:
+                z, (m, r, noise) = c, again
     if m > 1:
         c = _newton(P.derivative(m - 1), z)
         if c is not None and abs(c - z) < r:
@@ -600,18 +606,58 @@ def collocation_eigenvalues(P, N):
     return np.linalg.eigvals(A)
 
 
+def _newton_batch(P, z, iters=30):
+    """`_newton` for an array of starts at once (numpy): final iterates and a mask of
+    those whose steps stayed finite."""
+    z = np.array(z, dtype=complex)
+    active = np.ones(z.size, bool)
+    ok = np.ones(z.size, bool)
+    last = np.full(z.size, np.inf)
+    for _ in range(iters):
+        idx = np.flatnonzero(active)
+        if idx.size == 0:
+            break
+        with np.errstate(all="ignore"):
+            f, fp = P.scaled(z[idx])
+            step = f / fp
+        zero = f == 0
+        bad = ~np.isfinite(step) & ~zero
+        size = np.where(zero | bad, 0.0, np.abs(step))
+        stall = (size >= last[idx]) & (size < 1e-6 * np.maximum(1.0, np.abs(z[idx])))
+        go = ~(bad | zero | stall)
+        z[idx[go]] -= step[go]
+        conv = go & (size <= 2 * _EPS * np.maximum(np.abs(z[idx]), 1e-300))
+        ok[idx[bad]] = False
+        last[idx] = size
+        active[idx[bad | zero | stall | conv]] = False
+    return z, ok
+
+
 def _seed(P, disks, starts, box):
     """Newton from each start near `box`, certify, accept."""
     a, b, c, d = box
     pad = 0.25 * max(b - a, d - c) + 1.0
-    for z0 in np.asarray(starts, dtype=complex).tolist():
-        if not (a - pad < z0.real < b + pad and c - pad < z0.imag < d + pad):
-            continue
-        z = _newton(P, z0)
-        if z is None or disks.holds(z) or not (a - pad < z.real < b + pad and c - pad < z.imag < d + pad):
-            continue
-        for cert in certify(P, z):
-            disks.add(cert)
+    starts = np.asarray(starts, dtype=complex).ravel()
+    near = (starts.real > a - pad) & (starts.real < b + pad) & (starts.imag > c - pad) & (starts.imag < d + pad)
+    starts = starts[near]
+    if starts.size > 16:
+        z, ok = _newton_batch(P, starts)
+        z = z[ok]
+        z = z[(z.real > a - pad) & (z.real < b + pad) & (z.imag > c - pad) & (z.imag < d + pad)]
+        # one of the iterates that agree to 1e-9 (relative) stands for them
+        key = np.round(z / (1e-9 * np.maximum(1.0, np.abs(z))))
+        _, first = np.unique(key, return_index=True)
+        found = z[np.sort(first)].tolist()
+    else:
+        found = []
+        for z0 in starts.tolist():
+            z = _newton(P, z0)
+            if z is not None and a - pad < z.real < b + pad and c - pad < z.imag < d + pad:
+                found.append(z)
+    for z in found:
+        if not disks.holds(z):
+            for cert in certify(P, z):
+                disks.add(cert)
 
 
 def _estimate(P, box):
@@ -653,6 +699,20 @@ def _split(P, box, n, disks):
     raise RuntimeError(f"roots: no split of the box re in [{a}, {b}], im in [{c}, {d}] avoids its roots")
 
 
+_GRID_ROOTS = 16   # a part counted to hold at most this many roots gets 2 starts per root
+
+
+def _grid(box, N):
+    """About N Newton starts on a grid filling the box, cells about square."""
+    a, b, c, d = box
+    w, h = b - a, d - c
+    nx = max(1, min(N, round(math.sqrt(N * w / h)))) if h > 0 else N
+    ny = max(1, math.ceil(N / nx))
+    x = a + (np.arange(nx) + 0.5) / nx * w
+    y = c + (np.arange(ny) + 0.5) / ny * h
+    return (x[None, :] + 1j * y[:, None]).ravel()
+
+
 def _subdivide(P, box, n, disks):
     """Count-driven subdivision until every part's roots are certified."""
     stack = [(box, n)]
@@ -661,7 +721,7 @@ def _subdivide(P, box, n, disks):
         if k <= 0 or disks.total(part) >= k:
             continue
         a, b, c, d = part
-        _seed(P, disks, [complex(0.5 * (a + b), 0.5 * (c + d))], part)
+        _seed(P, disks, _grid(part, 2 * k if k <= _GRID_ROOTS else 1), part)
         if disks.total(part) >= k:
             continue
         if max(b - a, d - c) < 1e-11 * _size(part):
