@@ -338,7 +338,8 @@ def test_taylor_coefficients_and_majorant():
 
 # ---------------------------------------------------------------------- properties
 lambert_factor = st.tuples(
-    st.floats(-2, 2), st.floats(0.2, 3).map(lambda b: b) | st.floats(-3, -0.2),
+    st.floats(-2, 2) | st.builds(complex, st.floats(-2, 2), st.floats(-1, 1)),
+    st.floats(0.2, 3) | st.floats(-3, -0.2),
     st.sampled_from([0.5, 1.0, 2.0]), st.integers(1, 3))
 
 
@@ -353,7 +354,7 @@ def _edge_distance(roots, box):
 def test_property_products_of_known_factors(factors, im):
     box = (-4.0, 3.0, -im, im)
     for a, b, tau, p in factors:   # keep away from the branch point -1/e (a double root of the factor)
-        assume(abs(-b * tau * math.exp(a * tau) + 1 / math.e) > 1e-3)
+        assume(abs(-b * tau * np.exp(a * tau) + 1 / math.e) > 1e-3)
     roots, mult = truth_of(factors, box)
     assume(roots.size == 0 or _edge_distance(roots, box) > 1e-6)
     order = np.argsort(roots.real)

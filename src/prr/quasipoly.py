@@ -267,7 +267,23 @@ class QuasiPolynomial:
 
     # ------------------------------------------------------------------ evaluation
     def __call__(self, s):
-        """P(s) for a scalar or an array of complex s (same shape)."""
+        """P(s) for a scalar or an array of complex s, unscaled.
+
+        Parameters
+        ----------
+        s : complex or array_like of complex
+
+        Returns
+        -------
+        ndarray of complex
+            The shape of s (0-d for a scalar). Far left of the imaginary axis the
+            exponentials overflow; `scaled` does not.
+
+        Examples
+        --------
+        >>> complex(QuasiPolynomial([[1, 1], [-2]], [0, 1])(0.0))    # 0 + 1 - 2
+        (-1+0j)
+        """
         s = np.asarray(s, dtype=complex)
         out = np.zeros(s.shape, dtype=complex)
         for tau, r in zip(self._taus, self._rows):
@@ -357,7 +373,8 @@ class QuasiPolynomial:
 
     @functools.cached_property
     def slope(self):
-        """P' as a QuasiPolynomial, built once (``is_zero`` when P is a constant)."""
+        """P' as a QuasiPolynomial, built once per P (``is_zero`` when P is a constant);
+        it keeps the scaling of P (`scaled`), so Taylor coefficients share one factor."""
         return QuasiPolynomial._from_terms(self._slope_rows, self._taus, self._span)
 
     def derivative(self, k=1):

@@ -47,6 +47,16 @@ actually searched; `count` and `roots` use the same rule and agree. A multiple r
 whose conditioning radius exceeds that tolerance cannot be placed on either side of an
 edge through it: the call raises `RuntimeError` naming the edge point.
 
+Tolerances and limits (module constants; `edge_tol` is also a keyword of
+`QuasiPolynomial.roots` and `count`): `EDGE_TOL` (1e-9) the largest relative move of an
+edge; `MAX_ROOTS` (20000) the most roots one call certifies; `MAX_MULTIPLICITY` (12)
+the largest cluster certified; `MAX_CONTOUR_POINTS` (2^21) samples of one contour;
+`COLLOCATION_MAX` (160) and `COLLOCATION_SIZE` (480) when collocation candidates are
+tried; `SEPARABLE` (8) how much wider than its rounding radius a cluster must be to be
+split. The rounding bound of each Taylor coefficient is
+`QuasiPolynomial.rounding_error`: a simple root's radius comes out within a factor of
+about 20 of eps scale / |P'|.
+
 Bounds. No call runs unbounded: the number of roots is estimated before any work
 (degree plus the density (tau_max - tau_0)/(2 pi) of the root chains times the height)
 and counted; beyond `MAX_ROOTS` the call raises `ValueError` naming the estimate and
@@ -77,6 +87,7 @@ import math
 import numpy as np
 
 __all__ = ["Roots", "find", "rightmost", "count", "count_disk", "certify", "Certificate",
+           "collocation_eigenvalues",
            "EDGE_TOL", "MAX_ROOTS", "MAX_MULTIPLICITY", "MAX_CONTOUR_POINTS",
            "COLLOCATION_MAX", "COLLOCATION_SIZE", "SEPARABLE"]
 
@@ -136,15 +147,25 @@ class Roots:
 
 @dataclass(frozen=True)
 class Certificate:
-    """One disk |s - center| < radius holding exactly `multiplicity` roots of P."""
+    """One disk |s - center| < radius holding exactly `multiplicity` roots of P.
+
+    Attributes
+    ----------
+    center : complex
+        A simple root's Newton limit, or a cluster's root of P^(m-1).
+    multiplicity : int
+        The number of roots in the disk, with multiplicity (Rouche).
+    radius : float
+        The disk radius.
+    """
 
     center: complex
     multiplicity: int
     radius: float
 
 
-class BoundaryError(RuntimeError):
-    """The phase of P did not resolve on a contour: a root lies on or near it."""
+class _Unresolved(RuntimeError):
+    """The phase of P did not resolve on a contour: a root lies on or near it (`where`)."""
 
     def __init__(self, message, where):
         super().__init__(message)
@@ -174,7 +195,7 @@ def _contour(box=None, disk=None):
 def _winding(P, path, n0):
     """Winding number of P around 0 along path(t), t in [0, 1] (eq. of the argument
     principle), sampled until no step turns by more than _TURN and no step is longer
-    than _TURN / |P'/P| at its ends; BoundaryError when that cannot be had."""
+    than _TURN / |P'/P| at its ends; _Unresolved when that cannot be had."""
     t = np.linspace(0.0, 1.0, n0 + 1)
     z = path(t)
     with np.errstate(all="ignore"):
@@ -183,7 +204,7 @@ def _winding(P, path, n0):
     while True:
         bad = ~(np.isfinite(v) & np.isfinite(L)) | (v == 0)
         if bad.any():
-            raise BoundaryError("P vanishes or is not finite on the contour", complex(z[np.argmax(bad)]))
+            raise _Unresolved("P vanishes or is not finite on the contour", complex(z[np.argmax(bad)]))
         with np.errstate(all="ignore"):
             turn = np.angle(v[1:] / v[:-1])
         h = np.abs(np.diff(z))
@@ -192,11 +213,11 @@ def _winding(P, path, n0):
             total = turn.sum() / (2 * np.pi)
             k = round(total)
             if abs(total - k) > 1e-3:
-                raise BoundaryError(f"non-integer winding {total}", complex(z[0]))
+                raise _Unresolved(f"non-integer winding {total}", complex(z[0]))
             return int(k)
         tiny = h[bad] < 1e-13 * np.maximum(1.0, np.abs(z[bad]))
         if tiny.any():
-            raise BoundaryError("the phase of P does not resolve", complex(z[bad[np.argmax(tiny)]]))
+            raise _Unresolved("the phase of P does not resolve", complex(z[bad[np.argmax(tiny)]]))
         if t.size + bad.size > MAX_CONTOUR_POINTS:
             raise ValueError(
                 f"the contour needs more than MAX_CONTOUR_POINTS = {MAX_CONTOUR_POINTS} samples "
@@ -251,7 +272,7 @@ def count(P, box, edge_tol=EDGE_TOL):
     """
     try:
         return _winding(P, _contour(box=box), 256), tuple(box)
-    except BoundaryError as err:
+    except _Unresolved as err:
         where = err.where
     size = _size(box)
     a, b, c, d = box
@@ -260,7 +281,7 @@ def count(P, box, edge_tol=EDGE_TOL):
         moved = (a - w, b + w, c - w, d + w)
         try:
             return _winding(P, _contour(box=moved), 256), moved
-        except BoundaryError as err:
+        except _Unresolved as err:
             where = err.where
     raise RuntimeError(
         f"roots: a root lies on the edge of the rectangle re in [{a}, {b}], im in [{c}, {d}] "
@@ -296,7 +317,7 @@ def count_disk(P, center, radius):
     """
     try:
         return _winding(P, _contour(disk=(complex(center), float(radius))), 64)
-    except BoundaryError as err:
+    except _Unresolved as err:
         raise RuntimeError(f"count_disk: a root lies on or very near the circle |s - {complex(center):.6g}| = "
                            f"{radius:.6g} (near s = {err.where:.6g}); change the radius") from None
 
@@ -690,7 +711,7 @@ def _split(P, box, n, disks):
                 continue
         try:
             counts = [_winding(P, _contour(box=p), 32) for p in parts[:-1]]
-        except BoundaryError:
+        except _Unresolved:
             continue
         last = n - sum(counts)
         if last < 0 or min(counts) < 0:
