@@ -654,6 +654,18 @@ def _newton_batch(P, z, iters=30):
     return z, ok
 
 
+def _distinct(z):
+    """z without the iterates that agree with an earlier one to 1e-9 (relative): Newton
+    from many starts finds a root many times; one stands for them (order kept)."""
+    z = np.asarray(z, dtype=complex)
+    if z.size < 2:
+        return z
+    unit = 1e-9 * np.maximum(1.0, np.abs(z))
+    key = np.round(z.real / unit) + 1j * np.round(z.imag / unit)
+    _, first = np.unique(key, return_index=True)
+    return z[np.sort(first)]
+
+
 def _seed(P, disks, starts, box):
     """Newton from each start near `box`, certify, accept."""
     a, b, c, d = box
@@ -664,18 +676,11 @@ def _seed(P, disks, starts, box):
     if starts.size > 16:
         z, ok = _newton_batch(P, starts)
         z = z[ok]
-        z = z[(z.real > a - pad) & (z.real < b + pad) & (z.imag > c - pad) & (z.imag < d + pad)]
-        # one of the iterates that agree to 1e-9 (relative) stands for them
-        key = np.round(z / (1e-9 * np.maximum(1.0, np.abs(z))))
-        _, first = np.unique(key, return_index=True)
-        found = z[np.sort(first)].tolist()
     else:
-        found = []
-        for z0 in starts.tolist():
-            z = _newton(P, z0)
-            if z is not None and a - pad < z.real < b + pad and c - pad < z.imag < d + pad:
-                found.append(z)
-    for z in found:
+        z = [_newton(P, z0) for z0 in starts.tolist()]
+        z = np.array([w for w in z if w is not None], dtype=complex)
+    z = z[(z.real > a - pad) & (z.real < b + pad) & (z.imag > c - pad) & (z.imag < d + pad)]
+    for z in _distinct(z).tolist():
         if not disks.holds(z):
             for cert in certify(P, z):
                 disks.add(cert)
@@ -872,12 +877,8 @@ def rightmost(P, n, edge_tol=EDGE_TOL):
     for N in (14, 28, 56):          # enough converged candidates to place the cut
         eig = collocation_eigenvalues(P, N)
         eig = eig[np.argsort(-eig.real)][: n + 8]
-        cands = []
-        for z0 in eig.tolist():
-            z = _newton(P, z0)
-            if z is not None and all(abs(z - w) > 1e-9 * max(1.0, abs(z)) for w in cands):
-                cands.append(z)
-        re = np.sort(np.array([z.real for z in cands]))[::-1]
+        cands = _distinct([w for w in map(lambda z0: _newton(P, z0), eig.tolist()) if w is not None])
+        re = np.sort(cands.real)[::-1]
         if re.size >= n:
             break
     if re.size >= n:
