@@ -334,6 +334,15 @@ def test_taylor_coefficients_and_majorant():
         assert 0 < e[k] < 1e-12
     s = z + 0.5 * np.exp(1j * np.linspace(0, 2 * np.pi, 50))
     assert np.all(np.abs(P(s)) <= P.majorant(z, 0.5))
+    Q = factor(1, -2) * QuasiPolynomial([[0.5, 0.2, 1], [1.0]], [0, 2.5])
+    for z in (-0.7 + 1.3j, 0.4 - 2j):
+        scale = math.exp(2.5 * z.real) if z.real < 0 else 1.0        # e^{tau_max Re z} left of 0
+        a, e = Q.taylor(z, 5)
+        for k in range(6):
+            exact = complex(Q.derivative(k)(z)) / math.factorial(k) * scale
+            assert abs(a[k] - exact) <= 1e-13 * abs(exact) + 4 * e[k]
+        s = z + 0.5 * np.exp(1j * np.linspace(0, 2 * np.pi, 200))
+        assert np.all(np.abs(Q.derivative(3)(s)) / 6 * scale <= Q.taylor_bound(z, 0.5, 3))
 
 
 # ---------------------------------------------------------------------- properties

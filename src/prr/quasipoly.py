@@ -454,6 +454,10 @@ class QuasiPolynomial:
     def taylor(self, z, order):
         """Scaled Taylor coefficients of P at z and bounds on their rounding errors.
 
+        Each term p(s) e^{-tau s} expands at z as the Cauchy product of the Taylor
+        coefficients of p (repeated synthetic division) and of e^{-tau h} (the powers
+        (-tau)^l / l!), so no derivative quasi-polynomial is formed.
+
         Parameters
         ----------
         z : complex
@@ -464,8 +468,11 @@ class QuasiPolynomial:
         -------
         coefficients, errors : list of complex, list of float
             a_k = P^(k)(z) e^{tau_k Re z} / k! for k = 0..order (the scaling of
-            `scaled_scalar`), and bounds on the rounding error of each computed a_k
-            (`rounding_error` of P^(k), over k!).
+            `scaled_scalar`), and bounds on the rounding error of each computed a_k:
+            ``(2 n + 2 J + 2 k + 6 + 2 tau_max |z|) eps`` times the same expansion
+            with every coefficient, z and tau replaced by their absolute values
+            (Horner's bound, Higham, Accuracy and Stability of Numerical Algorithms,
+            ch. 5; the sums; and the rounded exponent's argument tau |z|).
 
         Examples
         --------
@@ -473,15 +480,56 @@ class QuasiPolynomial:
         >>> [complex(c) for c in a]
         [0j, 0j, (1+0j)]
         """
-        coefs, errors = [], []
-        P, fact = self, 1.0
-        for k in range(order + 1):
-            if k:
-                fact *= k
-                P = P.slope
-            coefs.append(P.scaled_scalar(z)[0] / fact)
-            errors.append(P.rounding_error(z) / fact)
+        z = complex(z)
+        x, y = z.real, z.imag
+        shift = self._span[1] if x < 0 else self._span[0]
+        size = abs(z)
+        coefs = [0j] * (order + 1)
+        bounds = [0.0] * (order + 1)
+        for (tau, desc, _), (_, absrow) in zip(self._scalar_rows, self._abs_rows):
+            b = _poly_taylor(desc, z, order)
+            B = _poly_taylor(absrow[::-1], size, order)
+            e = cmath.exp(complex((shift - tau) * x, -tau * y)) if tau or shift else 1.0
+            E = math.exp((shift - tau) * x)
+            g = _exp_series(-tau, order)
+            G = _exp_series(tau, order)
+            for k in range(order + 1):
+                top = min(k, len(b) - 1)
+                coefs[k] += e * sum(b[i] * g[k - i] for i in range(top + 1))
+                bounds[k] += E * sum(B[i] * G[k - i] for i in range(top + 1))
+        base = 2 * self.degree + 2 * len(self._taus) + 6 + 2 * self._span[1] * size
+        errors = [(base + 2 * k) * _EPS * bounds[k] for k in range(order + 1)]
         return coefs, errors
+
+    def taylor_bound(self, z, r, k):
+        """A bound on |P^(k)(s)| / k! for |s - z| <= r, scaled as `taylor` at z.
+
+        Parameters
+        ----------
+        z : complex
+        r : float
+            Disk radius, >= 0.
+        k : int
+            Order, >= 0.
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> QuasiPolynomial([[1, 1], [-2]], [0, 1]).taylor_bound(0.0, 1.0, 2)   # |2e^{-s}|/2 <= e
+        2.718281828459045
+        """
+        x = complex(z).real
+        shift = self._span[1] if x < 0 else self._span[0]
+        a = abs(z) + r
+        out = 0.0
+        for tau, absrow in self._abs_rows:
+            B = _poly_taylor(absrow[::-1], a, k)
+            G = _exp_series(tau, k)
+            out += math.exp((shift - tau) * x + tau * r) * sum(B[i] * G[k - i] for i in range(min(k, len(B) - 1) + 1))
+        return out
 
     def rounding_error(self, z):
         """A bound on the rounding error of `scaled_scalar` (the value) at z.
@@ -800,6 +848,28 @@ def _horner(r, s):
     for c in r[-3::-1]:
         acc = acc * s + c
     return acc
+
+
+def _poly_taylor(desc, z, order):
+    """Taylor coefficients p^(i)(z)/i!, i = 0..min(order, degree), of the polynomial with
+    coefficients `desc` (descending powers), by repeated synthetic division."""
+    c = list(desc)
+    out = []
+    for _ in range(min(order, len(c) - 1) + 1):
+        acc = 0
+        for j in range(len(c)):
+            acc = acc * z + c[j]
+            c[j] = acc
+        out.append(c.pop())
+    return out
+
+
+def _exp_series(t, order):
+    """t^l / l!, l = 0..order: the Taylor coefficients of e^{t h}."""
+    out = [1.0]
+    for l in range(1, order + 1):
+        out.append(out[-1] * t / l)
+    return out
 
 
 def _term_derivative(r, tau):

@@ -352,33 +352,20 @@ def _newton(P, z, iters=80):
 
 # ---------------------------------------------------------------------- certificates
 class _Taylor:
-    """Scaled Taylor coefficients a_k of P at z, their rounding bounds e_k, and the
-    majorant tail bound, computed on demand."""
+    """Scaled Taylor coefficients a_k of P at z and their rounding bounds e_k
+    (`QuasiPolynomial.taylor`), extended on demand, and the tail bound."""
 
     def __init__(self, P, z):
         self.P, self.z = P, complex(z)
         self.a, self.e = [], []
-        self._fact = 1.0
-        self._derivs = [P]
-
-    def _derivative(self, k):
-        while len(self._derivs) <= k:
-            self._derivs.append(self._derivs[-1].slope)
-        return self._derivs[k]
 
     def upto(self, K):
-        while len(self.a) <= K:
-            k = len(self.a)
-            if k:
-                self._fact *= k
-            Q = self._derivative(k)
-            self.a.append(Q.scaled_scalar(self.z)[0] / self._fact)
-            self.e.append(Q.rounding_error(self.z) / self._fact)
+        if len(self.a) <= K:
+            self.a, self.e = self.P.taylor(self.z, max(K, 2 * len(self.a), 3))
 
     def tail(self, K, r):
-        """Bound on |sum_{k > K} a_k (s - z)^k| for |s - z| = r."""
-        Q = self._derivative(K + 1)
-        return Q.majorant(self.z, r) * r ** (K + 1) / math.factorial(K + 1)
+        """Bound on |sum_{k > K} a_k (s - z)^k| for |s - z| = r (Taylor's remainder)."""
+        return self.P.taylor_bound(self.z, r, K + 1) * r ** (K + 1)
 
     def passes(self, m, r, K):
         """Rouche's inequality for m roots on |s - z| = r, with the Taylor terms up to
@@ -660,6 +647,12 @@ def _distinct(z):
     z = np.asarray(z, dtype=complex)
     if z.size < 2:
         return z
+    if z.size < 64:      # plain Python is cheaper for a few
+        out = []
+        for w in z.tolist():
+            if all(abs(w - o) > 1e-9 * max(1.0, abs(w)) for o in out):
+                out.append(w)
+        return np.array(out, dtype=complex)
     unit = 1e-9 * np.maximum(1.0, np.abs(z))
     key = np.round(z.real / unit) + 1j * np.round(z.imag / unit)
     _, first = np.unique(key, return_index=True)
