@@ -336,7 +336,7 @@ def test_taylor_coefficients_and_majorant():
     assert np.all(np.abs(P(s)) <= P.majorant(z, 0.5))
     Q = factor(1, -2) * QuasiPolynomial([[0.5, 0.2, 1], [1.0]], [0, 2.5])
     for z in (-0.7 + 1.3j, 0.4 - 2j):
-        scale = math.exp(2.5 * z.real) if z.real < 0 else 1.0        # e^{tau_max Re z} left of 0
+        scale = math.exp(Q.delays[-1] * z.real) if z.real < 0 else 1.0    # e^{tau_max Re z} left of 0
         a, e = Q.taylor(z, 5)
         for k in range(6):
             exact = complex(Q.derivative(k)(z)) / math.factorial(k) * scale
