@@ -440,16 +440,7 @@ class QuasiPolynomial:
         >>> QuasiPolynomial([[1, 1], [-2]], [0, 1]).majorant(0.0, 1.0)   # 1 + 1 + 2e
         7.43656365691809
         """
-        x = z.real
-        shift = self._span[1] if x < 0 else self._span[0]
-        a = abs(z) + r
-        out = 0.0
-        for tau, row in self._abs_rows:
-            p = 0.0
-            for c in reversed(row):
-                p = p * a + c
-            out += p * math.exp((shift - tau) * x + tau * r)
-        return out
+        return self.taylor_bound(z, r, 0)
 
     def taylor(self, z, order):
         """Scaled Taylor coefficients of P at z and bounds on their rounding errors.
@@ -532,12 +523,9 @@ class QuasiPolynomial:
         return out
 
     def rounding_error(self, z):
-        """A bound on the rounding error of `scaled_scalar` (the value) at z.
-
-        ``(2 n + 2 J + 6 + 2 tau_max |z|) eps`` times `majorant` at z, for degree n and
-        J delays: Horner's bound 2 n u per term (Higham, Accuracy and Stability of
-        Numerical Algorithms, ch. 5), the sum over the delays, complex products, and the
-        exponent's argument tau |z| rounded.
+        """A bound on the rounding error of `scaled_scalar` (the value) at z: the k = 0
+        error bound of `taylor`, ``(2 n + 2 J + 6 + 2 tau_max |z|) eps`` times `majorant`
+        at z, for degree n and J delays.
 
         Parameters
         ----------
@@ -553,8 +541,7 @@ class QuasiPolynomial:
         >>> bool(0 < P.rounding_error(0.5 + 1j) < 1e-13)
         True
         """
-        gamma = (2 * self.degree + 2 * len(self._taus) + 6 + 2 * self._span[1] * abs(z)) * _EPS
-        return gamma * self.majorant(z)
+        return self.taylor(z, 0)[1][0]
 
     def _scale(self, s):
         """sum_j |p_j|(|s|) |e^{-s tau_j}|: the size of the terms, for relative residuals."""
