@@ -361,7 +361,7 @@ class _Taylor:
 
     def upto(self, K):
         if len(self.a) <= K:
-            self.a, self.e = self.P.taylor(self.z, max(K, 2 * len(self.a), 3))
+            self.a, self.e = self.P.taylor(self.z, max(K, 2 * len(self.a)))
 
     def tail(self, K, r):
         """Bound on |sum_{k > K} a_k (s - z)^k| for |s - z| = r (Taylor's remainder)."""
@@ -388,7 +388,7 @@ class _Taylor:
     def radius(self, m, r_max=math.inf):
         """The smallest tried radius <= r_max with a certificate for m roots, or None;
         and the radius rounding alone allows for an m-fold root."""
-        K = m + 1
+        K = m
         self.upto(K)
         den = abs(self.a[m]) - self.e[m]
         if not den > 0:
@@ -659,14 +659,17 @@ def _distinct(z):
     return z[np.sort(first)]
 
 
-def _seed(P, disks, starts, box):
-    """Newton from each start near `box`, certify, accept."""
+def _seed(P, disks, starts, box, polished=False):
+    """Newton from each start near `box` (unless `polished`: already Newton's limits),
+    certify, accept."""
     a, b, c, d = box
     pad = 0.25 * max(b - a, d - c) + 1.0
     starts = np.asarray(starts, dtype=complex).ravel()
     near = (starts.real > a - pad) & (starts.real < b + pad) & (starts.imag > c - pad) & (starts.imag < d + pad)
     starts = starts[near]
-    if starts.size > 16:
+    if polished:
+        z = starts
+    elif starts.size > 16:
         z, ok = _newton_batch(P, starts)
         z = z[ok]
     else:
@@ -751,7 +754,7 @@ def _subdivide(P, box, n, disks):
 
 
 # ---------------------------------------------------------------------- drivers
-def find(P, box, edge_tol=EDGE_TOL, candidates=None):
+def find(P, box, edge_tol=EDGE_TOL, candidates=None, polished=False):
     """Every root of P in the box, with multiplicities and certified disks.
 
     Parameters
@@ -764,6 +767,8 @@ def find(P, box, edge_tol=EDGE_TOL, candidates=None):
         Relative edge tolerance, (0, 1e-9].
     candidates : array_like of complex, optional
         Starting points to try first; by default collocation eigenvalues.
+    polished : bool, optional
+        The candidates are already Newton's limits (skip Newton for them).
 
     Returns
     -------
@@ -793,7 +798,7 @@ def find(P, box, edge_tol=EDGE_TOL, candidates=None):
     disks = _Disks()
     if n > 0:
         if candidates is not None:
-            _seed(P, disks, candidates, searched)
+            _seed(P, disks, candidates, searched, polished)
         if disks.total(searched) != n and n <= COLLOCATION_MAX and P.degree > 0:
             extent = _size(searched) * (P.delays[-1] - P.delays[0])
             N = int(max(12, math.ceil(12 + 0.7 * extent)))
@@ -882,7 +887,7 @@ def rightmost(P, n, edge_tol=EDGE_TOL):
     for _ in range(16):
         R = P.radius(c)
         if R > c:
-            res = find(P, (c, R, -max(R, 1e-9), max(R, 1e-9)), edge_tol, cands)
+            res = find(P, (c, R, -max(R, 1e-9), max(R, 1e-9)), edge_tol, cands, polished=True)
             if res.count >= n:
                 k = int(np.searchsorted(np.cumsum(res.multiplicity), n)) + 1
                 return Roots(res.values[:k], res.multiplicity[:k], res.radius[:k],
