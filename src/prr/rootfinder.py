@@ -15,20 +15,25 @@ disks of distinct roots are disjoint. The methods, in the order they run:
    TDS-CONTROL) approximate the rightmost roots; each is polished by Newton's method
    on P. When the candidates do not account for the count (or the rectangle holds more
    than `COLLOCATION_MAX` roots), the rectangle is subdivided, each part counted by the
-   argument principle, until every part's count is accounted for; Newton starts from
-   the centre of each part with missing roots.
+   argument principle (split lines kept off the disks already certified), until every
+   part's count is accounted for; a part with missing roots first gets Newton starts
+   on a grid, two per root counted (batched in numpy), and is split only if they do
+   not find them all.
 3. *Certificate* (Rouche's theorem on a Taylor expansion). With a_k = P^(k)(c)/k!
-   computed with rounding bounds e_k, and the majorant bound M of |P^(K+1)| on the
-   disk, P has exactly m roots in |s - c| < r when
+   computed with rounding bounds e_k (`QuasiPolynomial.taylor`: the Cauchy product of
+   each term's polynomial and exponential series), and B a bound on |P^(K+1)|/(K+1)!
+   over the disk (`QuasiPolynomial.taylor_bound`, the same series in absolute
+   values), P has exactly m roots in |s - c| < r when
 
-       (|a_m| - e_m) r^m > sum_{k <= K, k != m} (|a_k| + e_k) r^k + M r^(K+1)/(K+1)!,
+       (|a_m| - e_m) r^m > sum_{k <= K, k != m} (|a_k| + e_k) r^k + B r^(K+1),
 
    for then |P - a_m (s - c)^m| < |a_m (s - c)^m| on the circle (so the argument
-   principle on the circle counts m). The radius is searched upwards from the
-   Fujiwara-type bound rho_m = max_{k<m} ((|a_k| + e_k)/(|a_m| - e_m))^(1/(m-k)): for a
-   simple root it is about twice the Newton step plus the rounding limit
-   (eps scale/|P'|), for an m-fold root about (m! eps scale/|P^(m)|)^(1/m), the
-   conditioning radius. m is the smallest multiplicity, 1 to `MAX_MULTIPLICITY`, for
+   principle on the circle counts m). K starts at m and grows while the tail B r^(K+1)
+   decides the test. The radius is tried at 1.25 to 10 times the Fujiwara-type bound
+   rho_m = max_{k<m} ((|a_k| + e_k)/(|a_m| - e_m))^(1/(m-k)): for a simple root about
+   1.25 (|P| + e_0)/|P'|, the Newton step plus the rounding limit (eps scale/|P'|,
+   times the factor of the rounding bound), for an m-fold root about
+   (m! eps scale/|P^(m)|)^(1/m), the conditioning radius. m is the smallest multiplicity, 1 to `MAX_MULTIPLICITY`, for
    which some radius passes.
 4. *Clusters.* A cluster of m roots is centred on the root of P^(m-1) (Newton on
    P^(m-1)) and certified there. If its radius is more than `SEPARABLE` times the
@@ -53,9 +58,9 @@ edge; `MAX_ROOTS` (20000) the most roots one call certifies; `MAX_MULTIPLICITY` 
 the largest cluster certified; `MAX_CONTOUR_POINTS` (2^21) samples of one contour;
 `COLLOCATION_MAX` (160) and `COLLOCATION_SIZE` (480) when collocation candidates are
 tried; `SEPARABLE` (8) how much wider than its rounding radius a cluster must be to be
-split. The rounding bound of each Taylor coefficient is
-`QuasiPolynomial.rounding_error`: a simple root's radius comes out within a factor of
-about 20 of eps scale / |P'|.
+split. The rounding bound of each Taylor coefficient (`QuasiPolynomial.taylor`) is
+(2 n + 2 J + 2 k + 6 + 2 tau_max |z|) eps times its absolute-value series, so a simple
+root's radius comes out within a factor of about 20 of eps scale / |P'|.
 
 Bounds. No call runs unbounded: the number of roots is estimated before any work
 (degree plus the density (tau_max - tau_0)/(2 pi) of the root chains times the height)
