@@ -65,6 +65,17 @@ class QuasiPolynomial:
     delays : sequence of float
         The delay tau_j of each row, finite and >= 0.
 
+    Attributes
+    ----------
+    degree : int
+        The highest degree n of the rows.
+    neutral : bool
+        True when a delayed row has the principal degree (roots are then refused).
+    is_real : bool
+        True when every coefficient is real (roots symmetric about the real axis).
+    is_zero : bool
+        True only for a derivative of a polynomial that vanishes (never for P itself).
+
     Raises
     ------
     ValueError
