@@ -668,7 +668,8 @@ def _seed(P, disks, starts, box, polished=False):
     """Newton from each start near `box` (unless `polished`: already Newton's limits),
     certify, accept."""
     a, b, c, d = box
-    pad = 0.25 * max(b - a, d - c) + 1.0
+    # Newton limits outside the box are certified only if Newton may still move them in
+    pad = 1e-9 * _size(box) if polished else 0.25 * max(b - a, d - c) + 1.0
     starts = np.asarray(starts, dtype=complex).ravel()
     near = (starts.real > a - pad) & (starts.real < b + pad) & (starts.imag > c - pad) & (starts.imag < d + pad)
     starts = starts[near]
