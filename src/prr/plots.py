@@ -660,6 +660,19 @@ def root_certificates(panels, center, half_width):
     Each root of a `prr.quasipoly.Roots` is drawn as a dot at its centre with its disk
     |s - value| < radius to scale, labelled with its multiplicity m and radius r; the
     window is ``center +- half_width`` in both directions, equal aspect.
+
+    Parameters
+    ----------
+    panels : list of (str, Roots)
+        One panel per entry: its title and the certified roots to draw.
+    center : complex
+        Centre of every panel's window.
+    half_width : float
+        Half the width (and height) of the window.
+
+    Returns
+    -------
+    Figure
     """
     fig, axes = figure(1, len(panels), width=4.4 * len(panels), height=4.2)
     axes = np.atleast_1d(axes)
