@@ -406,3 +406,12 @@ def test_certify_reports_nothing_it_cannot_prove():
     far = 5.0 + 40j                     # no root within several units
     for c in rootfinder.certify(P, far):
         assert abs(complex(P(c.center))) < 1e-6 * P._scale(c.center)
+
+
+def test_rightmost_reaches_a_chain_far_to_the_left():
+    # a short delay puts the third root near -8400, far left of the first two
+    kP, kR, T, d = 8723.232725563106, 2074.9556733717736, 0.001238737033778901, 3.70344353404215
+    r = QuasiPolynomial.pr(kP, kR, T, d).rightmost_roots(3)
+    assert r.multiplicity.tolist() == [1, 1, 1] and r.values[2].real < -8000
+    for c, rad in zip(r.values, r.radius):
+        assert abs(mp_design_root(kP, kR, T, d, c) - c) < rad

@@ -890,7 +890,7 @@ def rightmost(P, n, edge_tol=EDGE_TOL):
         c = 0.5 * (re[n - 1] + below[0]) if below.size else re[n - 1] - max(1.0, 0.5 * abs(re[n - 1]))
     else:
         c = (re[-1] if re.size else 0.0) - max(1.0, 0.5 * abs(re[-1]) if re.size else 1.0)
-    for _ in range(16):
+    for _ in range(48):             # the line moves left by half its distance each time
         R = P.radius(c)
         if R > c:
             res = find(P, (c, R, -max(R, 1e-9), max(R, 1e-9)), edge_tol, cands, polished=True)
