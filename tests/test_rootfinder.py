@@ -129,11 +129,12 @@ def test_class3_resolvable_near_equal_roots_are_separated(delta):
     assert res.multiplicity.tolist() == [1, 1]
 
 
-def test_class3_every_separation_is_consistent():
+@pytest.mark.parametrize("a, b", [(1, -2), (1 + 0.5j, -2 + 1j)])
+def test_class3_every_separation_is_consistent(a, b):
     # from separable to unresolvable: whatever the decision, the disks are right
     box = (-3.0, 2.0, -15.0, 15.0)
     for delta in 10.0 ** -np.arange(2, 12):
-        f = [(1, -2, 1.0, 1), (1 + delta, -2, 1.0, 1)]
+        f = [(a, b, 1.0, 1), (a + delta, b, 1.0, 1)]
         roots, mult = truth_of(f, box)
         assert_certified(search(product(f), box), roots, mult)
 
