@@ -147,7 +147,11 @@ def achieved_decay_rate(kP, kR, T, damping=0.0):
     73.354
     """
     damping = float(validate.real("damping", damping))
-    return -QuasiPolynomial.pr(kP, kR, T, damping).spectral_abscissa()
+    P = QuasiPolynomial.pr(kP, kR, T, damping)
+    try:
+        return -P.spectral_abscissa()
+    except ValueError as error:      # the root finder's work limit: say which loop asked
+        raise ValueError(f"kP, kR, T, damping = {kP:g}, {kR:g}, {T:g}, {damping:g}: {error}") from None
 
 
 def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,

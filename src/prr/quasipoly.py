@@ -48,9 +48,13 @@ import numpy as np
 from . import rootfinder, validate
 from .rootfinder import Roots
 
-__all__ = ["QuasiPolynomial", "Roots"]
+__all__ = ["QuasiPolynomial", "Roots", "MAX_PR_COEFFICIENT"]
 
 _EPS = np.finfo(float).eps
+
+
+MAX_PR_COEFFICIENT = 1e12
+"""Largest |kP|, |kR| and |damping| `QuasiPolynomial.pr` accepts."""
 
 
 class QuasiPolynomial:
@@ -169,6 +173,10 @@ class QuasiPolynomial:
         kR = float(validate.real("kR", kR))
         T = float(validate.nonnegative("T", T))
         damping = float(validate.real("damping", damping))
+        for name, value in (("kP", kP), ("kR", kR), ("damping", damping)):
+            if abs(value) > MAX_PR_COEFFICIENT:
+                raise ValueError(f"{name} must lie in [-{MAX_PR_COEFFICIENT:g}, {MAX_PR_COEFFICIENT:g}] "
+                                 f"(far beyond any arm, and beyond the root finder's reach), got {value:g}")
         if T == 0 or kR == 0:
             return cls([[kP, damping, 1.0], [-kR]], [0.0, T])
         return cls._from_terms([np.array([kP, damping, 1.0], dtype=complex),
