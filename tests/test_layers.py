@@ -17,9 +17,9 @@ SRC = pathlib.Path(__file__).resolve().parents[1] / "src" / "prr"
 LAYERS = [
     ("leaves", {"params", "validate", "progressbar", "tables"}),
     ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
-    ("analysis", {"regions", "decay"}),
+    ("analysis", {"regions", "decay", "crossing"}),
     ("robot", {"arm", "trajectory"}),
-    ("control", {"control"}),
+    ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
     ("experiments", {"experiments"}),
     ("presentation", {"plots", "widgets", "cli", "__main__"}),
