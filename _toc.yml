@@ -17,6 +17,7 @@ parts:
     chapters:
       - file: book/hardware
       - file: book/comparison
+      - file: book/frequency
       - file: book/assumptions
   - caption: Teaching
     chapters:

@@ -199,3 +199,21 @@ def test_bad_input():
         frequency.linear_noise_run(Loop.pr(0), 3, 1e-3)
     with pytest.raises(ValueError, match="comb|PR"):
         frequency.comb(Loop.pd(0))
+
+
+# --- figures draw what they are given ----------------------------------------------------
+def test_frequency_figures_draw_given_data():
+    from prr import plots
+    f = np.geomspace(1.0, 400.0, 50)
+    loops = frequency.paper_loops(0)
+    curves = {k: np.abs(frequency.noise_response(v, f)) for k, v in loops.items()}
+    fig = plots.noise_responses(f, curves, {"PR+G": 3000.0}, joint=1)
+    assert len(fig.axes[0].lines) == len(curves) + 1
+    psd = {k: c**2 for k, c in curves.items()}
+    fig = plots.noise_spectra(f, psd, {k: (f, p) for k, p in psd.items()}, joint=1)
+    assert len(fig.axes) == 4
+    fig = plots.delay_windows(np.array([0.01, 0.1]), [-1.0, 1.0], [(0.05, 1)], [(0.0, 0.05)])
+    assert fig.axes[0].get_xlim()[1] == pytest.approx(100.0)
+    L = np.exp(-1j * f / 100) / 2
+    fig = plots.nyquist_mikhailov([("a", L, L * 100)])
+    assert len(fig.axes) == 2

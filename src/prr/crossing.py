@@ -148,6 +148,18 @@ def unstable_at_zero(kP, kR, damping=0.0):
     """Roots with Re s > 0 for a delay T -> 0+ (the polynomial s^2 + d s + kP - kR,
     whose imaginary pair for d = 0 moves left as soon as T > 0).
 
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2, > 0.
+    damping : float
+        d in 1/s, >= 0.
+
+    Returns
+    -------
+    int
+        1 if kR > kP (a positive real root), else 0.
+
     Examples
     --------
     >>> unstable_at_zero(2696.0, 434.538), unstable_at_zero(100.0, 200.0)
@@ -162,6 +174,19 @@ def unstable_at_zero(kP, kR, damping=0.0):
 def unstable_count(kP, kR, T, damping=0.0):
     """Roots of (18) with Re s > 0 at the delay T, from the crossings below T.
 
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2, > 0.
+    T : float
+        Delay in s, > 0 (not itself a crossing delay).
+    damping : float
+        d in 1/s, >= 0.
+
+    Returns
+    -------
+    int
+
     Examples
     --------
     >>> [unstable_count(2696.0, 434.538, T) for T in (0.03, 0.1, 0.15)]
@@ -174,6 +199,15 @@ def unstable_count(kP, kR, T, damping=0.0):
 
 def delay_windows(kP, kR, damping=0.0, T_max=0.3):
     """The intervals of T in (0, T_max] in which every root of (18) has Re s < 0.
+
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2, > 0.
+    damping : float
+        d in 1/s, >= 0.
+    T_max : float
+        Largest delay in s, > 0.
 
     Returns
     -------
@@ -243,6 +277,20 @@ def mikhailov(kP, kR, T, damping=0.0, omega=None):
 def mikhailov_count(kP, kR, T, damping=0.0):
     """Roots of (18) with Re s > 0 by Mikhailov's criterion: N = n/2 - Delta arg / pi.
 
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2, > 0.
+    T : float
+        Delay in s, >= 0.
+    damping : float
+        d in 1/s, >= 0.
+
+    Returns
+    -------
+    int
+        The count; valid when no root lies on the imaginary axis.
+
     Examples
     --------
     >>> mikhailov_count(2696.0, 434.538, 0.0261), mikhailov_count(2696.0, 434.538, 0.1)
@@ -290,6 +338,21 @@ def nyquist_count(kP, kR, T, damping=0.0, a=None):
     """Clockwise encirclements of -1 by the Nyquist curve of `nyquist_loop`
     (python-control's `nyquist_response`), which equal the roots of (18) in Re s > 0.
 
+    Parameters
+    ----------
+    kP, kR : float
+        Gains in 1/s^2, > 0.
+    T : float
+        Delay in s, >= 0.
+    damping : float
+        d in 1/s, >= 0.
+    a : float, optional
+        As in `nyquist_loop`.
+
+    Returns
+    -------
+    int
+
     Examples
     --------
     >>> nyquist_count(2696.0, 434.538, 0.0261), nyquist_count(2696.0, 434.538, 0.1)
@@ -330,12 +393,26 @@ def lambert_roots(a, b, tau, branches=(0, -1, 1, -2, 2)):
     b = float(validate.real("b", b))
     tau = float(validate.positive("tau", tau))
     x = -b * tau * math.exp(a * tau)
+    if abs(x + 1 / math.e) < 1e-14:
+        x = -1 / math.e               # the branch point itself, not a rounding below it
     return np.array([lambertw(x, k) / tau - a for k in branches], dtype=complex)
 
 
 def lambert_branch_point(a, tau):
     """(b, s): the gain b = e^{-1 - a tau} / tau at which s + a + b e^{-s tau} has the
     double real root s = -a - 1/tau (the branch point -1/e of W).
+
+    Parameters
+    ----------
+    a : float
+        Coefficient a (real).
+    tau : float
+        Delay in s, > 0.
+
+    Returns
+    -------
+    (float, float)
+        The gain b and the double root s.
 
     Examples
     --------

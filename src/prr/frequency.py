@@ -103,7 +103,21 @@ class Loop:
 
     @classmethod
     def pd(cls, joint, omega_c=params.PAPER_CUTOFF, gains=None):
-        """The PD+G loop of joint 0 or 1 (gains (37) by default)."""
+        """The PD+G loop of joint 0 or 1 (gains (37) by default).
+
+        Parameters
+        ----------
+        joint : int
+            0 or 1.
+        omega_c : float or None
+            Cut-off of the dirty derivative in rad/s; None: no filter.
+        gains : prr.tuning.PDGains, optional
+            Per-joint gains; default `prr.tuning.paper_pd_gains()`.
+
+        Returns
+        -------
+        Loop
+        """
         g = tuning.paper_pd_gains() if gains is None else gains
         j = _joint(joint)
         return cls("pd", float(np.asarray(g.kP)[j]), kD=float(np.asarray(g.kD)[j]),
@@ -111,7 +125,19 @@ class Loop:
 
     @classmethod
     def pr(cls, joint, gains=None):
-        """The PR+G loop of joint 0 or 1 (gains (39) by default)."""
+        """The PR+G loop of joint 0 or 1 (gains (39) by default).
+
+        Parameters
+        ----------
+        joint : int
+            0 or 1.
+        gains : prr.tuning.PRGains, optional
+            Per-joint gains; default `prr.tuning.paper_pr_gains()`.
+
+        Returns
+        -------
+        Loop
+        """
         g = tuning.paper_pr_gains() if gains is None else gains
         j = _joint(joint)
         return cls("pr", float(np.asarray(g.kP)[j]), kR=float(np.asarray(g.kR)[j]),
@@ -129,6 +155,15 @@ def paper_loops(joint):
     no filter, and PR+G, as a dict label -> Loop (the labels of
     `prr.experiments.SETTINGS`).
 
+    Parameters
+    ----------
+    joint : int
+        0 or 1.
+
+    Returns
+    -------
+    dict of str to Loop
+
     Examples
     --------
     >>> list(paper_loops(0))
@@ -140,6 +175,16 @@ def paper_loops(joint):
 
 def controller(loop, s):
     """The continuous-time controller C(s) of the loop, at complex s.
+
+    Parameters
+    ----------
+    loop : Loop
+    s : array_like of complex
+        Points of the complex plane in 1/s.
+
+    Returns
+    -------
+    ndarray of complex
 
     Examples
     --------
@@ -181,6 +226,11 @@ def plant_model(loop_gain=1.0, electrical=0.0, resonance=None, zeta=0.05):
         in series with the plant.
     zeta : float
         Damping ratio of that mode, > 0.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Numerator and denominator coefficients, highest power first.
 
     Examples
     --------
@@ -260,6 +310,20 @@ def noise_psd(resolution=None, noise=0.0, sample_time=params.SAMPLE_TIME):
     noise^2 + resolution^2 / 12 (Gaussian noise, then the rounding of the encoder,
     uniform over one count when the angle moves by many counts).
 
+    Parameters
+    ----------
+    resolution : float, optional
+        Angle of one count in rad (> 0); None for no quantization.
+    noise : float
+        Standard deviation of the Gaussian noise in rad, >= 0.
+    sample_time : float
+        Ts in s, > 0.
+
+    Returns
+    -------
+    float
+        2 Ts (noise^2 + resolution^2 / 12).
+
     Examples
     --------
     >>> r = params.ENCODER.resolution
@@ -275,6 +339,17 @@ def noise_psd(resolution=None, noise=0.0, sample_time=params.SAMPLE_TIME):
 def mass_moments(q2, arm=None):
     """Mean squares (E[M11^2], E[M12^2], E[M22^2]) of the inertia matrix over the
     elbow angles q2 of a run: the weights of `torque_psd`.
+
+    Parameters
+    ----------
+    q2 : array_like
+        Elbow angles in rad.
+    arm : prr.arm.TwoLinkArm, optional
+        Default Table 1.
+
+    Returns
+    -------
+    (float, float, float)
 
     Examples
     --------
@@ -381,6 +456,15 @@ def plateau(loop):
     filter), inf (PD without filter), or the comb's mean square root sqrt(kP^2 + kR^2)
     (PR).
 
+    Parameters
+    ----------
+    loop : Loop
+
+    Returns
+    -------
+    float
+        In 1/s^2.
+
     Examples
     --------
     >>> plateau(Loop.pd(0, 100.0)), round(plateau(Loop.pr(0)), 1)
@@ -394,6 +478,15 @@ def plateau(loop):
 def comb(loop):
     """(smallest, largest, period in Hz) of |kP - kR e^{-j omega T}|: kP - kR,
     kP + kR and 1 / T.
+
+    Parameters
+    ----------
+    loop : Loop
+        A PR+G loop.
+
+    Returns
+    -------
+    (float, float, float)
 
     Examples
     --------
@@ -409,6 +502,17 @@ def noise_gain_ratio(pd, pr):
     """(kP + kD omega_c)^2 / (kP^2 + kR^2): how much more high-frequency noise power the
     PD+G loop passes to the torque than the PR+G loop.
 
+    Parameters
+    ----------
+    pd : Loop
+        A PD+G loop with a filter.
+    pr : Loop
+        A PR+G loop.
+
+    Returns
+    -------
+    float
+
     Examples
     --------
     >>> round(noise_gain_ratio(Loop.pd(0, 300.0), Loop.pr(0)), 1)
@@ -423,6 +527,20 @@ def peak_frequency(loop, f_min=10.0, f_max=None, points=4000, **kwargs):
 
     ``f_max`` defaults to 499 Hz (just below the Nyquist frequency of the bench) for a
     sampled loop, 2000 Hz otherwise.
+
+    Parameters
+    ----------
+    loop : Loop
+    f_min, f_max : float
+        The band in Hz.
+    points : int
+        Points of the logarithmic search grid.
+    **kwargs
+        Passed to `noise_response` (``sample_time``, ``plant``, ...).
+
+    Returns
+    -------
+    float
 
     Examples
     --------
@@ -447,6 +565,18 @@ def peak_frequency(loop, f_min=10.0, f_max=None, points=4000, **kwargs):
 def closed_loop_poles(loop, loop_gain=1.0):
     """Poles of the continuous PD+G loop with a filter: roots of
     s^3 + omega_c s^2 + g (kP + kD omega_c) s + g kP omega_c.
+
+    Parameters
+    ----------
+    loop : Loop
+        A PD+G loop with a filter.
+    loop_gain : float
+        g, > 0.
+
+    Returns
+    -------
+    ndarray of complex, shape (3,)
+        By decreasing real part.
 
     Examples
     --------
@@ -505,6 +635,17 @@ def knee_frequency(loop, loop_gain=1.0):
     |C P| of the continuous PD+G loop with a filter falls to 1 at high frequency, above
     which the noise spectrum is flat.
 
+    Parameters
+    ----------
+    loop : Loop
+        A PD+G loop with a filter.
+    loop_gain : float
+        g, > 0.
+
+    Returns
+    -------
+    float
+
     Examples
     --------
     >>> [round(knee_frequency(Loop.pd(0, w)), 1) for w in (300.0, 100.0)]
@@ -521,6 +662,19 @@ def welch_band(segments, confidence=0.99, overlap_correlation=0.167):
     with the given confidence: chi-square with nu = 2 K / (1 + 2 rho^2) degrees of
     freedom for K half-overlapping Hann segments (rho = 0.167, Welch 1967).
 
+    Parameters
+    ----------
+    segments : int
+        K, > 0.
+    confidence : float
+        Probability of the band, in (0, 1).
+    overlap_correlation : float
+        rho, the correlation of neighbouring segments' estimates.
+
+    Returns
+    -------
+    (float, float)
+
     Examples
     --------
     >>> [round(x, 2) for x in welch_band(100)]
@@ -535,5 +689,22 @@ def welch_band(segments, confidence=0.99, overlap_correlation=0.167):
 
 def with_gain(loop, g):
     """The loop with every gain multiplied by g (what a loop gain g does to the PR+G
-    characteristic quasi-polynomial s^2 + g kP - g kR e^{-sT})."""
+    characteristic quasi-polynomial s^2 + g kP - g kR e^{-sT}).
+
+    Parameters
+    ----------
+    loop : Loop
+    g : float
+        The factor, > 0.
+
+    Returns
+    -------
+    Loop
+
+    Examples
+    --------
+    >>> with_gain(Loop.pr(0), 2.0).kP
+    5392.0
+    """
+    g = float(validate.positive("g", g))
     return replace(loop, kP=loop.kP * g, kD=loop.kD * g, kR=loop.kR * g)

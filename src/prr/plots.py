@@ -650,3 +650,90 @@ def resolution_sweep(counts, values, ylabel):
 
 __all__ += ["BENCH_COLORS", "bench_errors", "bench_torques", "torque_spectra", "isi_curves",
             "decay_vs_damping", "damping_responses", "resolution_sweep"]
+
+
+# ---------------------------------------------------------------- frequency responses
+__all__ += ["noise_responses", "noise_spectra", "delay_windows", "nyquist_mikhailov"]
+
+
+def _setting_color(label):
+    for key, cutoff in (("300", 300.0), ("100", 100.0), ("no filter", None)):
+        if "PD" in label and key in label:
+            return BENCH_COLORS[cutoff]
+    return BENCH_COLORS["pr"] if "PR" in label else "tab:purple"
+
+
+def _tex(label):
+    return label.replace("wc =", r"$\omega_c$ =")
+
+
+@styled
+def noise_responses(f, curves, levels, joint):
+    """|H(f)| from encoder noise to the acceleration command per setting (`curves`: label
+    -> array over f), with horizontal lines at the values of `levels` (label -> value),
+    e.g. the PD plateaus kP + kD omega_c and the PR comb bounds kP -+ kR."""
+    fig, ax = figure(width=7.0, height=4.0)
+    for label, h in curves.items():
+        ax.loglog(f, h, color=_setting_color(label), label=_tex(label))
+    for label, value in levels.items():
+        ax.axhline(value, color=_setting_color(label), ls=":", lw=0.8)
+        ax.annotate(f"{value:.0f}", (f[0], value), fontsize=7, va="bottom", color=_setting_color(label))
+    ax.set(xlabel="f [Hz]", ylabel=rf"$|H_{joint}(j\omega)|$ [1/s$^2$]", xlim=(f[0], f[-1]))
+    ax.legend(fontsize=8, loc="lower right")
+    return fig
+
+
+@styled
+def noise_spectra(f, measured, predicted, joint, f_min=10.0):
+    """Welch spectra of a simulated torque (`measured`: label -> PSD over f) with the
+    linear theory drawn over them (`predicted`: label -> (f, PSD), dashed black lines
+    in the setting's panel). One panel per setting."""
+    items = list(measured.items())
+    fig, axes = figure(len(items), 1, width=7.0, height=1.4 + 1.5 * len(items), sharex=True)
+    for ax, (label, p) in zip(np.atleast_1d(axes), items):
+        keep = f >= f_min
+        ax.semilogy(f[keep], p[keep], color=_setting_color(label), lw=0.8, label="simulated bench (Welch)")
+        fp, pp = predicted[label]
+        ax.semilogy(fp[fp >= f_min], pp[fp >= f_min], color="black", ls="--", lw=1.0, label="linear theory, sampled loop")
+        ax.set_title(_tex(label), fontsize=8, loc="left")
+        ax.set_ylabel(rf"PSD $\tau_{joint}$", fontsize=8)
+    np.atleast_1d(axes)[0].legend(fontsize=7, loc="upper right", ncol=2)
+    np.atleast_1d(axes)[-1].set(xlabel="f [Hz]", xlim=(f_min, f[-1]))
+    return fig
+
+
+@styled
+def delay_windows(T, abscissa, crossings, windows):
+    """The spectral abscissa of the loop against the delay T (`abscissa` over `T`), the
+    stable windows shaded and each crossing marked (`crossings`: (T, direction) pairs)."""
+    fig, ax = figure(width=7.0, height=3.6)
+    for a, b in windows:
+        ax.axvspan(1e3 * a, 1e3 * b, color="tab:green", alpha=0.12)
+    ax.plot(1e3 * np.asarray(T), abscissa, color=COLORS["pr"], label="spectral abscissa (root finder)")
+    ax.axhline(0.0, color="black", lw=0.8)
+    for Tc, direction in crossings:
+        ax.plot([1e3 * Tc], [0.0], ">" if direction > 0 else "<",
+                color="tab:red" if direction > 0 else "tab:green", ms=7)
+    ax.set(xlabel="T [ms]", ylabel=r"max Re $s$ [1/s]", xlim=(0, 1e3 * T[-1]))
+    ax.legend(fontsize=8, loc="upper left")
+    return fig
+
+
+@styled
+def nyquist_mikhailov(cases):
+    """Nyquist curves (left) and Mikhailov hodographs (right), one row per case:
+    `cases` is a list of (title, L, P) with L the open loop over omega from 0 up and
+    P = P(j omega) over omega from 0 up."""
+    fig, axes = figure(len(cases), 2, width=7.0, height=3.0 * len(cases), squeeze=False)
+    for (title, L, P), (left, right) in zip(cases, axes):
+        left.plot(L.real, L.imag, color=COLORS["pr"], lw=1.0)
+        left.plot(L.real, -L.imag, color=COLORS["pr"], lw=0.6, ls="--")
+        left.plot([-1], [0], "k+", ms=10)
+        left.set(title=f"Nyquist: {title}", xlabel="Re L", ylabel="Im L", aspect="equal")
+        scale = np.maximum(1.0, np.abs(P)) ** 0.5
+        right.plot((P / scale).real, (P / scale).imag, color=COLORS["pr"], lw=0.8)
+        right.plot([0], [0], "k+", ms=10)
+        right.set(title=f"Mikhailov (radius compressed): {title}", xlabel="Re", ylabel="Im")
+        for ax in (left, right):
+            ax.title.set_fontsize(8)
+    return fig
