@@ -217,3 +217,9 @@ def test_frequency_figures_draw_given_data():
     L = np.exp(-1j * f / 100) / 2
     fig = plots.nyquist_mikhailov([("a", L, L * 100)])
     assert len(fig.axes) == 2
+
+
+def test_lambert_roots_at_the_branch_point():
+    b, s = crossing.lambert_branch_point(1.0, 1.0)
+    r = crossing.lambert_roots(1.0, b, 1.0, branches=(0, -1))
+    assert np.allclose(r, s)

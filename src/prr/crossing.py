@@ -393,9 +393,10 @@ def lambert_roots(a, b, tau, branches=(0, -1, 1, -2, 2)):
     b = float(validate.real("b", b))
     tau = float(validate.positive("tau", tau))
     x = -b * tau * math.exp(a * tau)
-    if abs(x + 1 / math.e) < 1e-14:
-        x = -1 / math.e               # the branch point itself, not a rounding below it
-    return np.array([lambertw(x, k) / tau - a for k in branches], dtype=complex)
+    at_branch_point = abs(x + 1 / math.e) < 1e-14
+    # scipy's lambertw returns nan at the branch point -1/e itself, where W_0 = W_-1 = -1
+    return np.array([(-1.0 if at_branch_point and k in (0, -1) else lambertw(x, k)) / tau - a
+                     for k in branches], dtype=complex)
 
 
 def lambert_branch_point(a, tau):
