@@ -78,3 +78,15 @@ def test_tracking_dashboard_shows_the_runs_prr_computes():
         assert f"{name}: peak |e| = {peak[0]:.3f}, {peak[1]:.3f} mrad" in d.label.value
         np.testing.assert_array_equal(d.runs[kind].tau, runs[kind].tau)   # seeded: identical
     assert d.update(kappa=-5000.0) is None and "kappa must be" in d.label.value
+
+
+def test_frequency_explorer_links_every_slider_to_its_stacks():
+    grid = {"omega_c": (100.0,), "nu": (40.0,), "delta": (0.7,), "kappa": (0.0,)}
+    e = widgets.FrequencyExplorer(0, grid=grid)
+    # the paper's omega_c = 300, nu = 50 and kappa = 196 are added to the grid
+    assert e.values["omega_c"] == (100.0, 300.0) and e.values["nu"] == (40.0, 50.0)
+    assert len(e.panes) == 2 * 2 * 1 * 2
+    assert e.sliders["omega_c"].index == 1
+    assert len(e.links) == 1 + 2 + 4 + 4
+    with pytest.raises(ValueError, match="joint"):
+        widgets.FrequencyExplorer(3)

@@ -18,6 +18,10 @@ zeta = delta for PD+G, as in Section V), the plant's viscous damping, the cut-of
 omega_c of the dirty derivative and the encoder resolution as sliders, and redraws the
 errors and torques of both in place; the two runs go side by side in two processes.
 
+`frequency_explorer` puts sliders for omega_c, nu, delta and kappa on the
+noise-to-torque responses of `prr.frequency`, precomputed on a grid like
+`sigma_explorer`, so it works in Jupyter and in the static book alike.
+
 Examples
 --------
 >>> sorted(EXPLORER_GRID)
@@ -30,13 +34,14 @@ import ipywidgets as w
 import numpy as np
 from PIL import Image
 
-from . import experiments, hardware, params, plots, progressbar, regions, tuning, validate
+from . import experiments, frequency, hardware, params, plots, progressbar, regions, tuning, validate
 from .arm import TwoLinkArm
 from .regions import SIGMA_FRACTIONS, U_MAX, V_MAX
 from .simulate import DivergenceError
 
 __all__ = ["SigmaDashboard", "sigma_dashboard", "EXPLORER_GRID", "SigmaExplorer", "sigma_explorer",
-           "TrackingDashboard", "tracking_dashboard"]
+           "TrackingDashboard", "tracking_dashboard", "FREQUENCY_GRID", "FrequencyExplorer",
+           "frequency_explorer"]
 
 EXPLORER_GRID = {"nu": (30.0, 40.0, 50.0, 60.0, 70.0), "delta": (0.3, 0.5, 0.7, 0.9),
                  "kappa": (0.0, 100.0, 196.0, 400.0, 800.0)}
@@ -352,3 +357,120 @@ class TrackingDashboard:
 def tracking_dashboard(**kwargs):
     """The `TrackingDashboard` (display it in a notebook cell)."""
     return TrackingDashboard(**kwargs)
+
+
+# ---------------------------------------------------------------- frequency responses
+FREQUENCY_GRID = {"omega_c": (100.0, 300.0), "nu": (40.0, 50.0, 60.0),
+                  "delta": (0.5, 0.7, 0.9), "kappa": (0.0, 196.0, 400.0)}
+"""Slider positions of `frequency_explorer`; the paper's design of the joint is added to them."""
+
+
+class FrequencyExplorer:
+    """Sliders over the noise-to-torque responses of PD+G and PR+G, precomputed on a grid.
+
+    For each (omega_c, nu, delta, kappa) of the grid, the sampled-data responses |H| of
+    `prr.frequency.noise_response` are drawn (`prr.plots.noise_responses`): PD+G with
+    the gains (37) for omega0 = nu, zeta = delta and the cut-off omega_c, PR+G with
+    the gains (39) of nu, delta, kappa, with the plateau kP + kD omega_c and the comb
+    bounds kP -+ kR. As in `SigmaExplorer`, each slider's ``index`` is linked in the
+    browser to nested Stack widgets, so the sliders work in Jupyter and in the static
+    HTML book alike.
+
+    Parameters
+    ----------
+    joint : int
+        0 or 1: the paper's design of that joint is the starting point and is added to
+        the grid.
+    grid : dict, optional
+        Values for "omega_c", "nu", "delta" and "kappa"; default `FREQUENCY_GRID`.
+    dpi : int
+        Resolution of the pictures.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+    sliders : dict of ipywidgets.SelectionSlider
+    values : dict of tuple
+    panes : dict
+        (omega_c, nu, delta, kappa) to the pane widget.
+
+    Raises
+    ------
+    ValueError
+        If the joint is not 0 or 1, or a grid point admits no PR+G design.
+    """
+
+    KEYS = ("omega_c", "nu", "delta", "kappa")
+
+    def __init__(self, joint=0, grid=None, dpi=72):
+        if joint not in (0, 1):
+            raise ValueError(f"joint must be 0 or 1, got {joint!r}")
+        design = params.PAPER_PR
+        start = {"omega_c": params.PAPER_CUTOFF, "nu": design.nu[joint],
+                 "delta": design.delta[joint], "kappa": design.kappa[joint]}
+        grid = FREQUENCY_GRID if grid is None else grid
+        self.values = {k: tuple(sorted(set(map(float, grid[k])) | {float(start[k])})) for k in self.KEYS}
+        f = np.geomspace(1.0, 499.0, 400)
+        self.panes = {}
+        points = [(wc, nu, de, ka) for wc in self.values["omega_c"] for nu in self.values["nu"]
+                  for de in self.values["delta"] for ka in self.values["kappa"]]
+        with progressbar.bar(len(points), "precomputing responses") as bar:
+            for wc, nu, de, ka in points:
+                pr = frequency.Loop.pr(0, tuning.pr_gains([nu, nu], [de, de], [ka, ka]))
+                pd = frequency.Loop.pd(0, wc, tuning.pd_gains([nu, nu], [de, de]))
+                curves = {pd.label: np.abs(frequency.noise_response(pd, f, sample_time=params.SAMPLE_TIME)),
+                          pr.label: np.abs(frequency.noise_response(pr, f, sample_time=params.SAMPLE_TIME))}
+                levels = {pd.label: frequency.plateau(pd), "PR+G": pr.kP + pr.kR, "PR+G ": pr.kP - pr.kR}
+                fig = plots.noise_responses(f, curves, levels, joint=joint + 1)
+                ratio = frequency.noise_gain_ratio(pd, pr)
+                buffer = io.BytesIO()
+                fig.savefig(buffer, format="png", dpi=dpi)
+                self.panes[wc, nu, de, ka] = w.VBox([
+                    w.HTML(f"PD+G: k<sub>P</sub> = {pd.kP:.0f}, k<sub>D</sub> = {pd.kD:.0f}, "
+                           f"plateau {frequency.plateau(pd):.0f}; PR+G: k<sub>P</sub> = {pr.kP:.0f}, "
+                           f"k<sub>R</sub> = {pr.kR:.0f}, T = {1e3 * pr.T:.1f} ms; "
+                           f"noise-gain ratio {ratio:.1f}"),
+                    w.Image(value=_compact_png(buffer.getvalue()), format="png"),
+                ])
+                bar.update(1)
+        style = {"description_width": "initial"}
+        labels = {"omega_c": "omega_c [rad/s]", "nu": "nu [rad/s]", "delta": "delta", "kappa": "kappa [1/s^2]"}
+        self.sliders = {
+            k: w.SelectionSlider(options=[(f"{v:g}", i) for i, v in enumerate(self.values[k])],
+                                 index=self.values[k].index(float(start[k])),
+                                 description=labels[k], style=style, continuous_update=False)
+            for k in self.KEYS}
+        self.links = []
+        self.stack = self._nest((), 0)
+        self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
+
+    def _nest(self, prefix, level):
+        """A Stack over the values of KEYS[level], each holding the deeper stacks."""
+        key = self.KEYS[level]
+        if level == len(self.KEYS) - 1:
+            children = [self.panes[prefix + (v,)] for v in self.values[key]]
+        else:
+            children = [self._nest(prefix + (v,), level + 1) for v in self.values[key]]
+        stack = w.Stack(children, selected_index=self.sliders[key].index)
+        self.links.append(w.jslink((self.sliders[key], "index"), (stack, "selected_index")))
+        return stack
+
+    def _ipython_display_(self):
+        display(self.widget)
+
+
+def frequency_explorer(joint=0, **kwargs):
+    """The `FrequencyExplorer` for one joint (display it in a notebook cell).
+
+    Parameters
+    ----------
+    joint : int
+        0 or 1.
+    **kwargs
+        Passed to `FrequencyExplorer`.
+
+    Returns
+    -------
+    FrequencyExplorer
+    """
+    return FrequencyExplorer(joint, **kwargs)
