@@ -116,3 +116,21 @@ def test_nyquist_counts_of_the_chapter():
     g = tuning.paper_pr_gains()
     assert crossing.nyquist_count(g.kP[0], g.kR[0], g.T[0]) == 0
     assert crossing.nyquist_count(g.kP[0], g.kR[0], 0.1) == 2
+
+
+def test_ultimate_bound_of_the_bench():
+    """w_bar from (2)-(6) about 64 rad/s^2; the bound about 194 mrad (undamped loop of
+    joint 1) and 28 mrad (with the design damping, where ||h||_1 = 1 / (kP - kR))."""
+    from prr import bounds, hardware
+    from prr.trajectory import PaperTrajectory
+    reference = PaperTrajectory().sampled(TS)
+    speeds = np.array([reference.at(t)[2:4] for t in np.arange(0.0, 25.0, TS)])
+    v_max = float(np.max(np.hypot(speeds[:, 0], speeds[:, 1])))
+    w_bar = bounds.disturbance_bound(v_max, max(hardware.BENCH_FRICTION["viscous"]),
+                                     float(np.hypot(*hardware.BENCH_FRICTION["coulomb"])))
+    assert w_bar == pytest.approx(64.2, abs=0.1)
+    g = tuning.paper_pr_gains()
+    L0 = bounds.peak_to_peak_gain(g.kP[0], g.kR[0], g.T[0])
+    Ld = bounds.peak_to_peak_gain(g.kP[0], g.kR[0], g.T[0], g.damping[0])
+    assert 1e3 * L0 * w_bar == pytest.approx(194, abs=1) and 1e3 * Ld * w_bar == pytest.approx(28.4, abs=0.2)
+    assert L0 / Ld == pytest.approx(6.8, abs=0.1)

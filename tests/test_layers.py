@@ -18,7 +18,7 @@ LAYERS = [
     ("leaves", {"params", "validate", "progressbar", "tables"}),
     ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
     ("analysis", {"regions", "decay", "crossing"}),
-    ("robot", {"arm", "trajectory"}),
+    ("robot", {"arm", "trajectory", "bounds"}),
     ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
     ("experiments", {"experiments"}),
