@@ -223,3 +223,12 @@ def test_lambert_roots_at_the_branch_point():
     b, s = crossing.lambert_branch_point(1.0, 1.0)
     r = crossing.lambert_roots(1.0, b, 1.0, branches=(0, -1))
     assert np.allclose(r, s)
+
+
+def test_tradeoff_and_lambert_figures_draw_given_data():
+    from prr import plots
+    fig = plots.decay_tradeoff({"a": ([1.0, 2.0], [3.0, 4.0]), "b promised": ([1.0, 2.0], [5.0, 6.0])},
+                               {"p": (1.5, 3.5)})
+    assert fig.axes[0].lines[1].get_linestyle() == "--"
+    fig = plots.lambert_rightmost([0.1, 0.2], [-1.0, -2.0], 0.2, -2.0)
+    assert len(fig.axes[0].lines) == 2

@@ -737,3 +737,34 @@ def nyquist_mikhailov(cases):
         for ax in (left, right):
             ax.title.set_fontsize(8)
     return fig
+
+
+__all__ += ["decay_tradeoff", "lambert_rightmost"]
+
+
+@styled
+def decay_tradeoff(curves, marks=None):
+    """Decay rate against static stiffness kP - kR, one curve per design: `curves` maps
+    a label to (stiffness, decay rate) arrays; `marks` maps a label to one point."""
+    fig, ax = figure(width=6.4, height=3.8)
+    colors = iter(["tab:red", "tab:blue", "tab:blue", "tab:purple"])
+    for label, (x, y) in curves.items():
+        ax.plot(x, y, color=next(colors), ls="--" if "promised" in label else "-", label=label)
+    for label, (x, y) in (marks or {}).items():
+        ax.plot([x], [y], "o", color="black", ms=5)
+        ax.annotate(label, (x, y), textcoords="offset points", xytext=(5, -10), fontsize=8)
+    ax.set(xlabel=r"static stiffness $k_P - k_R$ [1/s$^2$]", ylabel=r"decay rate $\sigma$ [1/s]")
+    ax.legend(fontsize=8, loc="lower right")
+    return fig
+
+
+@styled
+def lambert_rightmost(b, rightmost, b_star, s_star):
+    """Real part of the rightmost root of s + a + b e^{-s tau} against b (`rightmost`
+    over `b`), with the branch point (b*, s*) where two real roots meet."""
+    fig, ax = figure(width=6.4, height=3.6)
+    ax.plot(b, rightmost, color=COLORS["pr"], label=r"Re $W_0(-b\tau e^{a\tau})/\tau - a$")
+    ax.plot([b_star], [s_star], "o", color="black", label="branch point: double root")
+    ax.set(xlabel="b", ylabel="real part of the rightmost root")
+    ax.legend(fontsize=8)
+    return fig
