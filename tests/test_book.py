@@ -131,3 +131,13 @@ def test_every_reference_is_cited_and_listed(built):
     assert cited - set(keys) == set(), "citations with no entry"
     listing = (HTML / "book" / "bibliography.html").read_text()
     assert listing.count('role="doc-biblioentry"') == len(keys)
+
+
+@pytest.mark.book
+def test_frequency_page_has_the_mechanism_table_and_theory_figures(built):
+    page = (HTML / "book/frequency.html").read_text()
+    captions = re.findall(r'<span class="caption-number">Fig\. ([^<]*?) </span>', page)
+    assert "15 (theory)" in captions and "16 (theory)" in captions
+    text = page_text("book/frequency")
+    assert "reproduces 80 / 50 Hz?" in text and "frequency axis ω/2" in text
+    assert "{eq}" not in text and "{glue" not in text

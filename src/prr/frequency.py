@@ -203,8 +203,9 @@ def controller(loop, s):
 def _controller_z(loop, z, Ts, discretization, delay_mode):
     zi = 1.0 / z
     if loop.kind == "pr":
-        line = DelayLine(loop.T, Ts, delay_mode)
-        n, a = int(line._n), float(line._a)
+        samples = float(DelayLine(loop.T, Ts, delay_mode).samples)     # n + a
+        n = int(math.floor(samples + 1e-9))
+        a = max(samples - n, 0.0)
         return loop.kP - loop.kR * ((1 - a) * zi**n + a * zi ** (n + 1))
     alpha, beta = dirty_derivative_coefficients(loop.omega_c, Ts, discretization)
     return loop.kP + loop.kD * beta * (1 - zi) / (1 - alpha * zi)
