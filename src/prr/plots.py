@@ -671,7 +671,23 @@ def _tex(label):
 def noise_responses(f, curves, levels, joint):
     """|H(f)| from encoder noise to the acceleration command per setting (`curves`: label
     -> array over f), with horizontal lines at the values of `levels` (label -> value),
-    e.g. the PD plateaus kP + kD omega_c and the PR comb bounds kP -+ kR."""
+    e.g. the PD plateaus kP + kD omega_c and the PR comb bounds kP -+ kR.
+
+    Parameters
+    ----------
+    f : ndarray
+        Frequencies in Hz.
+    curves : dict of str to ndarray
+        |H| per setting label (the labels of `prr.frequency.paper_loops`).
+    levels : dict of str to float
+        Horizontal lines, coloured by their label's setting.
+    joint : int
+        1 or 2, for the axis label.
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=7.0, height=4.0)
     for label, h in curves.items():
         ax.loglog(f, h, color=_setting_color(label), label=_tex(label))
@@ -687,7 +703,25 @@ def noise_responses(f, curves, levels, joint):
 def noise_spectra(f, measured, predicted, joint, f_min=10.0):
     """Welch spectra of a simulated torque (`measured`: label -> PSD over f) with the
     linear theory drawn over them (`predicted`: label -> (f, PSD), dashed black lines
-    in the setting's panel). One panel per setting."""
+    in the setting's panel). One panel per setting.
+
+    Parameters
+    ----------
+    f : ndarray
+        Frequencies of the measured spectra in Hz.
+    measured : dict of str to ndarray
+        Simulated PSD per setting label.
+    predicted : dict of str to (ndarray, ndarray)
+        Frequencies and predicted PSD per setting label.
+    joint : int
+        1 or 2, for the axis label.
+    f_min : float
+        Lowest frequency drawn in Hz.
+
+    Returns
+    -------
+    Figure
+    """
     items = list(measured.items())
     fig, axes = figure(len(items), 1, width=7.0, height=1.4 + 1.5 * len(items), sharex=True)
     for ax, (label, p) in zip(np.atleast_1d(axes), items):
@@ -705,7 +739,23 @@ def noise_spectra(f, measured, predicted, joint, f_min=10.0):
 @styled
 def delay_windows(T, abscissa, crossings, windows):
     """The spectral abscissa of the loop against the delay T (`abscissa` over `T`), the
-    stable windows shaded and each crossing marked (`crossings`: (T, direction) pairs)."""
+    stable windows shaded and each crossing marked (`crossings`: (T, direction) pairs).
+
+    Parameters
+    ----------
+    T : ndarray
+        Delays in s.
+    abscissa : sequence of float
+        Spectral abscissa at each delay in 1/s.
+    crossings : sequence of (float, int)
+        Crossing delays and directions (+1 into the right half plane).
+    windows : sequence of (float, float)
+        Stable delay intervals in s.
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=7.0, height=3.6)
     for a, b in windows:
         ax.axvspan(1e3 * a, 1e3 * b, color="tab:green", alpha=0.12)
@@ -723,7 +773,17 @@ def delay_windows(T, abscissa, crossings, windows):
 def nyquist_mikhailov(cases):
     """Nyquist curves (left) and Mikhailov hodographs (right), one row per case:
     `cases` is a list of (title, L, P) with L the open loop over omega from 0 up and
-    P = P(j omega) over omega from 0 up."""
+    P = P(j omega) over omega from 0 up.
+
+    Parameters
+    ----------
+    cases : list of (str, ndarray, ndarray)
+        Title, L(j omega) and P(j omega) per row.
+
+    Returns
+    -------
+    Figure
+    """
     fig, axes = figure(len(cases), 2, width=7.0, height=3.0 * len(cases), squeeze=False)
     for (title, L, P), (left, right) in zip(cases, axes):
         left.plot(L.real, L.imag, color=COLORS["pr"], lw=1.0)
@@ -745,7 +805,20 @@ __all__ += ["decay_tradeoff", "lambert_rightmost"]
 @styled
 def decay_tradeoff(curves, marks=None):
     """Decay rate against static stiffness kP - kR, one curve per design: `curves` maps
-    a label to (stiffness, decay rate) arrays; `marks` maps a label to one point."""
+    a label to (stiffness, decay rate) arrays; `marks` maps a label to one point.
+
+    Parameters
+    ----------
+    curves : dict of str to (array_like, array_like)
+        Stiffness kP - kR in 1/s^2 and decay rate in 1/s per design; a label containing
+        "promised" is dashed.
+    marks : dict of str to (float, float), optional
+        Single annotated points.
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=6.4, height=3.8)
     colors = iter(["tab:red", "tab:blue", "tab:blue", "tab:purple"])
     for label, (x, y) in curves.items():
@@ -761,7 +834,21 @@ def decay_tradeoff(curves, marks=None):
 @styled
 def lambert_rightmost(b, rightmost, b_star, s_star):
     """Real part of the rightmost root of s + a + b e^{-s tau} against b (`rightmost`
-    over `b`), with the branch point (b*, s*) where two real roots meet."""
+    over `b`), with the branch point (b*, s*) where two real roots meet.
+
+    Parameters
+    ----------
+    b : array_like
+        Gains.
+    rightmost : array_like
+        Real part of the rightmost root at each gain.
+    b_star, s_star : float
+        The branch point (`prr.crossing.lambert_branch_point`).
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=6.4, height=3.6)
     ax.plot(b, rightmost, color=COLORS["pr"], label=r"Re $W_0(-b\tau e^{a\tau})/\tau - a$")
     ax.plot([b_star], [s_star], "o", color="black", label="branch point: double root")
