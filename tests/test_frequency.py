@@ -232,3 +232,18 @@ def test_tradeoff_and_lambert_figures_draw_given_data():
     assert fig.axes[0].lines[1].get_linestyle() == "--"
     fig = plots.lambert_rightmost([0.1, 0.2], [-1.0, -2.0], 0.2, -2.0)
     assert len(fig.axes[0].lines) == 2
+
+
+def test_crossing_curves_put_a_root_on_the_axis():
+    kP = PR.kP[0]
+    curves = crossing.crossing_curves(kP, np.linspace(100.0, 4000.0, 40), T_max=0.3)
+    assert (1, 0) in curves and (-1, 0) in curves
+    for kR, T, w in curves.values():
+        ok = np.isfinite(T)
+        s = 1j * w[ok]
+        assert np.all(np.abs(s * s + kP - kR[ok] * np.exp(-s * T[ok])) < 1e-6 * kP)
+    # the stabilizing family exists only for kR < kP
+    kR, T, _ = curves[-1, 0]
+    assert np.all(np.isnan(T[kR > kP]))
+    from prr import plots
+    assert plots.crossing_curves(curves, kP, (PR.kR[0], PR.T[0])).axes

@@ -49,7 +49,7 @@ from scipy.special import lambertw
 
 from . import validate
 
-__all__ = ["Crossing", "crossing_frequencies", "crossings", "unstable_at_zero", "unstable_count",
+__all__ = ["Crossing", "crossing_frequencies", "crossings", "crossing_curves", "unstable_at_zero", "unstable_count",
            "delay_windows", "mikhailov", "mikhailov_count", "nyquist_loop", "nyquist_count",
            "lambert_roots", "lambert_branch_point"]
 
@@ -142,6 +142,46 @@ def crossings(kP, kR, damping=0.0, T_max=0.3):
                 out.append(Crossing(float(T), float(w), 1 if slope.real > 0 else -1))
             T += 2 * math.pi / w
     return sorted(out, key=lambda c: c.T)
+
+
+def crossing_curves(kP, kR, damping=0.0, T_max=0.3):
+    """The stability crossing curves of (18) in the (kR, T) plane for a fixed kP.
+
+    Parameters
+    ----------
+    kP : float
+        Proportional gain in 1/s^2, > 0.
+    kR : array_like
+        Retarded gains in 1/s^2, > 0, increasing.
+    damping : float
+        d in 1/s, >= 0.
+    T_max : float
+        Largest delay in s, > 0.
+
+    Returns
+    -------
+    dict
+        (direction, m) -> (kR, T, omega) arrays: the m-th crossing (m = 0, 1, ...) of the
+        family that moves roots into (+1) or out of (-1) the right half plane; NaN where
+        the curve does not exist (above T_max, or no crossing frequency).
+
+    Examples
+    --------
+    >>> c = crossing_curves(2696.0, [434.538], T_max=0.15)
+    >>> sorted(c), round(float(c[1, 0][1][0]), 4)
+    ([(-1, 0), (1, 0)], 0.0561)
+    """
+    kR = np.atleast_1d(validate.positive("kR", kR)).astype(float)
+    out = {}
+    for i, k in enumerate(kR):
+        seen = {1: 0, -1: 0}
+        for c in crossings(kP, float(k), damping, T_max):
+            key = (c.direction, seen[c.direction])
+            seen[c.direction] += 1
+            if key not in out:
+                out[key] = (kR, np.full(kR.size, np.nan), np.full(kR.size, np.nan))
+            out[key][1][i], out[key][2][i] = c.T, c.omega
+    return out
 
 
 def unstable_at_zero(kP, kR, damping=0.0):

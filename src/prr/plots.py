@@ -799,7 +799,37 @@ def nyquist_mikhailov(cases):
     return fig
 
 
-__all__ += ["decay_tradeoff", "lambert_rightmost"]
+__all__ += ["decay_tradeoff", "lambert_rightmost", "crossing_curves"]
+
+
+@styled
+def crossing_curves(curves, kP, point=None):
+    """Stability crossing curves in the (kR, T) plane: red where roots enter the right
+    half plane as T grows, green where they leave it; dashed, kR = kP (a root at s = 0).
+
+    Parameters
+    ----------
+    curves : dict
+        `prr.crossing.crossing_curves`.
+    kP : float
+        The fixed proportional gain in 1/s^2.
+    point : (float, float), optional
+        A design (kR, T) to mark.
+
+    Returns
+    -------
+    Figure
+    """
+    fig, ax = figure(width=6.4, height=4.0)
+    for (direction, m), (kR, T, _) in sorted(curves.items()):
+        ax.plot(kR, 1e3 * T, color="tab:red" if direction > 0 else "tab:green", lw=1.2,
+                label=("into" if direction > 0 else "out of") + " the right half plane" if m == 0 else None)
+    ax.axvline(kP, color="black", ls="--", lw=0.8, label=r"$k_R = k_P$")
+    if point is not None:
+        ax.plot([point[0]], [1e3 * point[1]], "o", color="black", label="the paper's design")
+    ax.set(xlabel=r"$k_R$ [1/s$^2$]", ylabel="T [ms]", ylim=(0, None))
+    ax.legend(fontsize=8, loc="upper right")
+    return fig
 
 
 @styled
