@@ -17,9 +17,9 @@ SRC = pathlib.Path(__file__).resolve().parents[1] / "src" / "prr"
 LAYERS = [
     ("leaves", {"params", "validate", "progressbar", "tables", "pages"}),
     ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
-    ("analysis", {"regions", "decay"}),
-    ("robot", {"arm", "arm_checks", "trajectory"}),
-    ("control", {"control"}),
+    ("analysis", {"regions", "decay", "crossing"}),
+    ("robot", {"arm", "arm_checks", "trajectory", "bounds"}),
+    ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
     ("experiments", {"experiments"}),
     ("presentation", {"plots", "widgets", "cli", "__main__"}),
