@@ -738,39 +738,6 @@ def root_certificates(panels, center, half_width):
     half_width : float
         Half the width (and height) of the window.
 
-
-# ---------------------------------------------------------------- frequency responses
-__all__ += ["noise_responses", "noise_spectra", "delay_windows", "nyquist_mikhailov"]
-
-
-def _setting_color(label):
-    for key, cutoff in (("300", 300.0), ("100", 100.0), ("no filter", None)):
-        if "PD" in label and key in label:
-            return BENCH_COLORS[cutoff]
-    return BENCH_COLORS["pr"] if "PR" in label else "tab:purple"
-
-
-def _tex(label):
-    return label.replace("wc =", r"$\omega_c$ =")
-
-
-@styled
-def noise_responses(f, curves, levels, joint):
-    """|H(f)| from encoder noise to the acceleration command per setting (`curves`: label
-    -> array over f), with horizontal lines at the values of `levels` (label -> value),
-    e.g. the PD plateaus kP + kD omega_c and the PR comb bounds kP -+ kR.
-
-    Parameters
-    ----------
-    f : ndarray
-        Frequencies in Hz.
-    curves : dict of str to ndarray
-        |H| per setting label (the labels of `prr.frequency.paper_loops`).
-    levels : dict of str to float
-        Horizontal lines, coloured by their label's setting.
-    joint : int
-        1 or 2, for the axis label.
-
     Returns
     -------
     Figure
@@ -795,6 +762,38 @@ def noise_responses(f, curves, levels, joint):
 __all__ += ["root_certificates"]
 
 
+# ---------------------------------------------------------------- frequency responses
+__all__ += ["noise_responses", "noise_spectra", "delay_windows", "nyquist_mikhailov"]
+
+
+def _setting_color(label):
+    for key, cutoff in (("300", 300.0), ("100", 100.0), ("no filter", None)):
+        if "PD" in label and key in label:
+            return BENCH_COLORS[cutoff]
+    return BENCH_COLORS["pr"] if "PR" in label else "tab:purple"
+
+
+@styled
+def noise_responses(f, curves, levels, joint):
+    """|H(f)| from encoder noise to the acceleration command per setting (`curves`: label
+    -> array over f), with horizontal lines at the values of `levels` (label -> value),
+    e.g. the PD plateaus kP + kD omega_c and the PR comb bounds kP -+ kR.
+
+    Parameters
+    ----------
+    f : ndarray
+        Frequencies in Hz.
+    curves : dict of str to ndarray
+        |H| per setting label (the labels of `prr.frequency.paper_loops`).
+    levels : dict of str to float
+        Horizontal lines, coloured by their label's setting.
+    joint : int
+        1 or 2, for the axis label.
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=7.0, height=4.0)
     for label, h in curves.items():
         ax.loglog(f, h, color=_setting_color(label), label=_tex(label))
