@@ -21,7 +21,7 @@ from . import validate
 
 __all__ = ["DDESolution", "solve_dde", "MAX_INTERVALS"]
 
-MAX_INTERVALS = 100_000
+MAX_INTERVALS = 20_000
 """Most intervals (t_end / the shortest delay) the method of steps integrates one after
 another; more is refused before starting."""
 
@@ -138,10 +138,13 @@ def solve_dde(f, history, delays, t_end, rtol=1e-9, atol=1e-12, max_step=np.inf)
     t0, x = 0.0, x0
     while t0 < t_end:
         t1 = min(t0 + step, t_end)
-        sol = solve_ivp(
-            lambda t, y: f(t, y, delayed(t)), (t0, t1), x,
-            method="DOP853", rtol=rtol, atol=atol, max_step=max_step, dense_output=True,
-        )
+        # A response that has decayed to exact zeros makes DOP853's error norm 0 / 0,
+        # which it handles; numpy's warning about it says nothing.
+        with np.errstate(invalid="ignore", under="ignore"):
+            sol = solve_ivp(
+                lambda t, y: f(t, y, delayed(t)), (t0, t1), x,
+                method="DOP853", rtol=rtol, atol=atol, max_step=max_step, dense_output=True,
+            )
         if not sol.success:
             raise RuntimeError(f"the ODE solver failed on [{t0}, {t1}]: {sol.message}")
         pieces.append(sol.sol)

@@ -604,10 +604,30 @@ class Rest:
     """
 
     def at(self, t):
-        """Six zeros (q1, q2, dq1, dq2, ddq1, ddq2) at any time t."""
+        """Six zeros (q1, q2, dq1, dq2, ddq1, ddq2) at any time t.
+
+        Parameters
+        ----------
+        t : float
+            Time in s.
+
+        Returns
+        -------
+        tuple of 6 float
+        """
         return (0.0,) * 6
 
     def joint(self, t):
-        """q*, dq*, ddq*, each zeros of shape t.shape + (2,), as `PaperTrajectory.joint`."""
+        """q*, dq*, ddq*, each zeros of shape t.shape + (2,), as `PaperTrajectory.joint`.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times in s.
+
+        Returns
+        -------
+        q, dq, ddq : ndarray, shape t.shape + (2,)
+        """
         zeros = np.zeros(np.shape(t) + (2,))
         return zeros, zeros.copy(), zeros.copy()
