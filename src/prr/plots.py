@@ -585,10 +585,10 @@ def _tex(label):
 
 def _setting_color(label):
     """The colour of a setting of `prr.experiments.SETTINGS`, from its label."""
-    if label.startswith("PR"):
+    if "PR" in label and "PD" not in label:
         return BENCH_COLORS["pr"]
     for omega_c in (300.0, 100.0):
-        if f"wc = {omega_c:g}" in label:
+        if f"{omega_c:g}" in label:
             return BENCH_COLORS[omega_c]
     return BENCH_COLORS[None] if "no filter" in label else "tab:purple"
 
@@ -764,13 +764,6 @@ __all__ += ["root_certificates"]
 
 # ---------------------------------------------------------------- frequency responses
 __all__ += ["noise_responses", "noise_spectra", "delay_windows", "nyquist_mikhailov"]
-
-
-def _setting_color(label):
-    for key, cutoff in (("300", 300.0), ("100", 100.0), ("no filter", None)):
-        if "PD" in label and key in label:
-            return BENCH_COLORS[cutoff]
-    return BENCH_COLORS["pr"] if "PR" in label else "tab:purple"
 
 
 @styled
