@@ -38,7 +38,19 @@ COLORS = {"pd": "tab:blue", "pr": "tab:red", "ref": "black", "joint1": "tab:blue
 
 
 def styled(func):
-    """Run a figure function under `STYLE` (rc settings apply when artists are made)."""
+    """Run a figure function under `STYLE` (rc settings apply when artists are made).
+
+    Parameters
+    ----------
+    func : callable
+        A figure function; its arguments pass through unchanged.
+
+    Returns
+    -------
+    callable
+        `func` wrapped in ``matplotlib.pyplot.rc_context(STYLE)``, with its name and
+        docstring.
+    """
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
         with plt.rc_context(STYLE):
@@ -51,6 +63,22 @@ def figure(nrows=1, ncols=1, width=6.4, height=3.6, **kwargs):
 
     The figure is not registered with pyplot: a notebook shows it once, when a cell
     returns or displays it, and nothing piles up when a slider redraws.
+
+    Parameters
+    ----------
+    nrows, ncols : int
+        Rows and columns of axes; default one of each.
+    width, height : float
+        Size of the figure in inches; default 6.4 by 3.6.
+    **kwargs
+        Further arguments of ``Figure.subplots`` (sharex, sharey, squeeze, gridspec_kw).
+
+    Returns
+    -------
+    fig : Figure
+        The new figure, with constrained layout; in Jupyter it shows itself as a PNG.
+    axes : Axes or ndarray of Axes
+        As ``Figure.subplots`` returns them.
     """
     fig = BookFigure(figsize=(width, height), layout="constrained")
     return fig, fig.subplots(nrows, ncols, **kwargs)
@@ -127,6 +155,22 @@ def decay_envelope(t, e, sigma, factors=(0.8, 1.0, 1.2)):
 
     Left: |e(t)| on a log scale with the line e^{-sigma t}. Right: |e(t)| e^{s t}, which
     tends to 0 for s below the decay rate and grows exponentially above it.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Times in s (drawn in ms).
+    e : ndarray, shape (n,)
+        The error at `t`; its absolute value is drawn, and the envelope starts at |e[0]|.
+    sigma : float
+        The decay rate sigma* in 1/s.
+    factors : sequence of float
+        Multiples of `sigma` used as s in the right panel (at most three are drawn);
+        default (0.8, 1.0, 1.2).
+
+    Returns
+    -------
+    Figure
     """
     fig, (left, right) = figure(1, 2, width=9.0, height=3.4)
     left.semilogy(t * 1e3, np.abs(e), color=COLORS["pr"], label="|e(t)|")
@@ -144,7 +188,20 @@ def decay_envelope(t, e, sigma, factors=(0.8, 1.0, 1.2)):
 
 @styled
 def loop_responses(t, responses):
-    """Error responses of several loops on one time axis; `responses` maps label -> e(t)."""
+    """Error responses of several loops on one time axis; `responses` maps label -> e(t).
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Times in s.
+    responses : dict of str to ndarray
+        The error of each loop at `t`, by legend label, drawn as given (the axis reads
+        e(t) / e(0)); at most three are drawn.
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure()
     for (label, e), color in zip(responses.items(), (COLORS["pr"], COLORS["pd"], "tab:green")):
         ax.plot(t, e, color=color, label=label)
@@ -175,6 +232,19 @@ def workspace(reach, path=None, poses=()):
     `path` the reference points, shape (n, 2) (`PaperTrajectory.cartesian`), and `poses`
     the arms to draw, shape (k, 3, 2): base, elbow and tip of each
     (`PaperTrajectory.poses`).
+
+    Parameters
+    ----------
+    reach : (float, float)
+        Inner and outer radius of the workspace in m.
+    path : ndarray, shape (n, 2), optional
+        Reference points (x, y) in m; none drawn by default.
+    poses : sequence of ndarray, shape (3, 2), or ndarray, shape (k, 3, 2)
+        Base, elbow and tip (x, y) in m of each arm drawn; none by default.
+
+    Returns
+    -------
+    Figure
     """
     fig, ax = figure(width=5.2, height=4.6)
     lo, hi = reach
@@ -199,6 +269,22 @@ def reference_trajectory(t, q, dq, ddq, compare=None, compare_label="straight-li
     """q*, dq*, ddq* of both joints against time (three rows).
 
     `compare` is an optional (q, dq, ddq) of another reference on the same t, drawn dashed.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Times in s.
+    q, dq, ddq : ndarray, shape (n, 2)
+        The reference per joint: angles in rad, rates in rad/s, accelerations in rad/s^2.
+    compare : (ndarray, ndarray, ndarray), optional
+        Another reference's q, dq, ddq, same shapes, drawn dashed; with it the
+        acceleration axis is limited to 1.5 times the largest |ddq|.
+    compare_label : str
+        What the legend calls `compare`; default "straight-line moves".
+
+    Returns
+    -------
+    Figure
     """
     fig, axes = figure(3, 1, width=7.0, height=6.4, sharex=True)
     names = ("$q^*$ [rad]", r"$\dot q^*$ [rad/s]", r"$\ddot q^*$ [rad/s$^2$]")
@@ -222,6 +308,17 @@ def joint_tracking(run, joint):
     """q_i and its reference q_i* against time: the simulated Figures 5, 6, 8 and 9.
 
     `run` is a `prr.simulate.SimulationResult`, `joint` is 1 or 2.
+
+    Parameters
+    ----------
+    run : prr.simulate.SimulationResult
+        The run; its settings name the controller in the legend and set the colour.
+    joint : int
+        1 or 2. Below the angles, the error e_i is drawn in mrad.
+
+    Returns
+    -------
+    Figure
     """
     j = joint - 1
     fig, (ax, err) = figure(2, 1, width=7.0, height=4.2, sharex=True,
@@ -239,7 +336,22 @@ def joint_tracking(run, joint):
 @styled
 def tracking_errors(runs, joint, zoom=(8.0, 9.0)):
     """Tracking errors e_i of several runs: whole run above, the window `zoom` below
-    (the layout of Figures 7 and 10)."""
+    (the layout of Figures 7 and 10).
+
+    Parameters
+    ----------
+    runs : list of prr.simulate.SimulationResult
+        The runs, at most four (one line style each); the legend names each by its
+        controller settings.
+    joint : int
+        1 or 2.
+    zoom : (float, float)
+        Start and end in s of the detail, shaded in the upper panel; default (8.0, 9.0).
+
+    Returns
+    -------
+    Figure
+    """
     j = joint - 1
     fig, (top, bottom) = figure(2, 1, width=7.0, height=5.0)
     styles = ("-", "--", ":", "-.")
@@ -261,6 +373,17 @@ def cartesian_path(run, magnify=None):
 
     With `magnify` = k the deviation from the reference is drawn k times enlarged
     (dashed), so that errors of a millimetre become visible.
+
+    Parameters
+    ----------
+    run : prr.simulate.SimulationResult
+        The run; its x, y and x_ref, y_ref are drawn in m.
+    magnify : float, optional
+        The enlargement k of the deviation; by default (or 0) it is not drawn.
+
+    Returns
+    -------
+    Figure
     """
     fig, ax = figure(width=5.0, height=4.6)
     ax.plot(run.x_ref, run.y_ref, color=COLORS["ref"], lw=2.2, alpha=0.35, label="reference")
@@ -275,7 +398,23 @@ def cartesian_path(run, magnify=None):
 
 @styled
 def sampled_vs_continuous(sampled, ideal, joint):
-    """e_i of the sampled PR+G loop beside the continuous (DDE) one, and their difference."""
+    """e_i of the sampled PR+G loop beside the continuous (DDE) one, and their difference.
+
+    Parameters
+    ----------
+    sampled : prr.simulate.SimulationResult
+        The sampled run; ``settings["sample_time"]`` (s) labels it.
+    ideal : prr.simulate.SimulationResult
+        The continuous-time run (`prr.simulate.simulate_dde`). The difference of q_i
+        in mrad is taken sample by sample over the shorter of the two runs, so both
+        should share their times.
+    joint : int
+        1 or 2.
+
+    Returns
+    -------
+    Figure
+    """
     j = joint - 1
     fig, (ax, diff) = figure(2, 1, width=7.0, height=4.2, sharex=True,
                              gridspec_kw={"height_ratios": [3, 1.3]})
@@ -294,7 +433,19 @@ def sampled_vs_continuous(sampled, ideal, joint):
 @styled
 def energy_drift(t, drift):
     """Relative drift (E(t) - E(0)) / E(0) of a free swing (`prr.arm_checks.energy_drift`):
-    a check of the model."""
+    a check of the model.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Times in s.
+    drift : ndarray, shape (n,)
+        The relative drift at `t` (dimensionless).
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=6.4, height=2.8)
     ax.plot(t, drift, color=COLORS["joint1"])
     ax.set(xlabel="t [s]", ylabel="(E - E(0)) / E(0)")
@@ -395,6 +546,18 @@ def root_paths(panels, sigma_star):
     `panels` is a list of ``(title, ratio, roots)``: `ratio` (m,) the parameter over
     its optimal value, `roots` (m, n) the n rightmost roots at each value
     (`prr.regions.root_paths`). The triple root at -sigma* is the red star.
+
+    Parameters
+    ----------
+    panels : list of (str, array_like, array_like)
+        One panel per entry: its title, the ratios, shape (m,), and the roots in 1/s,
+        shape (m, n), coloured by their ratio.
+    sigma_star : float
+        The maximal decay rate sigma* in 1/s.
+
+    Returns
+    -------
+    Figure
     """
     fig, axes = figure(1, len(panels), width=4.6 * len(panels), height=3.8)
     axes = np.atleast_1d(axes)
@@ -420,6 +583,25 @@ def pade_comparison(T_ratio, exact, pade, roots_exact, roots_pade, sigma_star):
     rational approximation (`roots_pade`, a dict order -> roots). Right: the spectral
     abscissa against T / T* with kR fixed, exact (`exact`) and per Pade order
     (`pade`, a dict order -> array).
+
+    Parameters
+    ----------
+    T_ratio : array_like, shape (m,)
+        Delays T / T* of the right panel (log scale).
+    exact : array_like, shape (m,)
+        Exact spectral abscissa in 1/s at each `T_ratio`.
+    pade : dict of int to array_like
+        Spectral abscissa in 1/s at each `T_ratio` per Pade order.
+    roots_exact : array_like of complex
+        Exact rightmost roots at the optimum in 1/s.
+    roots_pade : dict of int to array_like of complex
+        Roots at the optimum in 1/s per Pade order; the same orders as `pade`.
+    sigma_star : float
+        The maximal decay rate sigma* in 1/s; it sets the window of the left panel.
+
+    Returns
+    -------
+    Figure
     """
     fig, (left, right) = figure(1, 2, width=10.0, height=3.9)
     cmap = plt.get_cmap("plasma")
@@ -455,6 +637,17 @@ class SigmaDashboardFigure:
     Axes are kR / kR* and T / T*, so the optimum sits at (1, 1), the axes, ticks and
     colour bar never change and only the curves, the map and the title are redrawn:
     `update` returns the new PNG in tens of milliseconds. `figure` is the Figure.
+
+    Parameters
+    ----------
+    fractions : sequence of float
+        The sigmas drawn, as fractions of sigma* (`prr.regions.SIGMA_FRACTIONS`): one
+        solid and one dashed line and a legend entry each.
+    u_max, v_max : float
+        Upper limits of both panels in kR / kR* and T / T* (`prr.regions.U_MAX`,
+        `prr.regions.V_MAX`).
+    dpi : int
+        Resolution of the rendered image in dots per inch; default 72.
     """
 
     def __init__(self, fractions, u_max, v_max, dpi=72):
@@ -489,7 +682,25 @@ class SigmaDashboardFigure:
 
     def update(self, curves, decay, title):
         """Redraw: `curves` per fraction ``(u_real, v_real, u_cross, v_cross)``, `decay`
-        the map of decay rate / sigma*, `title` the figure title. Returns PNG bytes."""
+        the map of decay rate / sigma*, `title` the figure title. Returns PNG bytes.
+
+        Parameters
+        ----------
+        curves : sequence of (array_like, array_like, array_like, array_like)
+            Per fraction, in the order of `fractions`: the real-root boundary (solid) and
+            the complex-crossing curves (dashed, pieces separated by NaN), each as
+            kR / kR* and T / T*.
+        decay : ndarray, shape (rows, columns)
+            Decay rate / sigma* on a grid over [0, u_max] x [0, v_max], rows along T;
+            clipped to [0, 1].
+        title : str
+            The figure title.
+
+        Returns
+        -------
+        bytes
+            The figure as PNG.
+        """
         canvas = self.figure.canvas
         canvas.restore_region(self.background)
         left, right = self.axes
@@ -516,6 +727,15 @@ class TrackingDashboardFigure:
     Four axes (errors e1, e2 above, torques tau1, tau2 below, with the motor limits); each
     holds one line per controller whose data `update` replaces, so the figure, its axes
     and its legend are made once. `figure` is the Figure.
+
+    Parameters
+    ----------
+    tau_max : (float, float)
+        Motor torque limits in N m (`prr.params.ACTUATORS`), drawn dotted at +-tau_max.
+    dpi : int
+        Resolution of the rendered image in dots per inch; default 72.
+    stride : int
+        `update` draws every stride-th sample of a run; default 25.
     """
 
     def __init__(self, tau_max, dpi=72, stride=25):
@@ -542,7 +762,21 @@ class TrackingDashboardFigure:
         self.figure, self.axes = fig, axes
 
     def update(self, pd, pr, title):
-        """Show the runs `pd` and `pr` (`prr.simulate.SimulationResult`); return PNG bytes."""
+        """Show the runs `pd` and `pr` (`prr.simulate.SimulationResult`); return PNG bytes.
+
+        Parameters
+        ----------
+        pd, pr : prr.simulate.SimulationResult
+            The PD+G and the PR+G run; errors are drawn in mrad, torques in N m, and the
+            axes rescale to the data.
+        title : str
+            The figure title.
+
+        Returns
+        -------
+        bytes
+            The figure as PNG.
+        """
         k = self.stride
         for kind, run in (("pd", pd), ("pr", pr)):
             for j in range(2):
@@ -601,7 +835,22 @@ def _runs(runs):
 @styled
 def bench_errors(runs, joint, zoom=(11.0, 11.5)):
     """Tracking errors e_i of the bench runs, whole run above and the window `zoom`
-    below (the layout of Figures 7 and 10). `runs` maps a label to a run (or is a list)."""
+    below (the layout of Figures 7 and 10). `runs` maps a label to a run (or is a list).
+
+    Parameters
+    ----------
+    runs : dict of str to prr.simulate.SimulationResult, or list of them
+        The runs by legend label; a list is labelled by each run's controller settings.
+        Each run's colour follows its settings (`BENCH_COLORS`).
+    joint : int
+        1 or 2.
+    zoom : (float, float)
+        Start and end in s of the detail, shaded in the upper panel; default (11.0, 11.5).
+
+    Returns
+    -------
+    Figure
+    """
     j = joint - 1
     fig, (top, bottom) = figure(2, 1, width=7.0, height=5.2)
     for label, run in _runs(runs):
@@ -619,7 +868,23 @@ def bench_errors(runs, joint, zoom=(11.0, 11.5)):
 @styled
 def bench_torques(runs, joint, limit, window=None):
     """Applied torque tau_i of each run in its own panel, with the limits +-`limit`
-    dashed (Figures 13 and 14); `window` = (t0, t1) restricts the time axis."""
+    dashed (Figures 13 and 14); `window` = (t0, t1) restricts the time axis.
+
+    Parameters
+    ----------
+    runs : dict of str to prr.simulate.SimulationResult, or list of them
+        The runs by panel title; a list is labelled by each run's controller settings.
+    joint : int
+        1 or 2.
+    limit : float
+        The torque limit in N m; the axes span +-1.25 `limit`.
+    window : (float, float), optional
+        Start and end in s of the samples drawn; the whole run by default.
+
+    Returns
+    -------
+    Figure
+    """
     j = joint - 1
     items = _runs(runs)
     fig, axes = figure(len(items), 1, width=7.0, height=1.5 + 1.2 * len(items), sharex=True, sharey=True)
@@ -640,7 +905,19 @@ def torque_spectra(spectra, joint):
     its largest peak above its ``f_high`` marked.
 
     `spectra` maps a setting's label to a `prr.metrics.Spectrum`
-    (`prr.metrics.torque_spectra`)."""
+    (`prr.metrics.torque_spectra`).
+
+    Parameters
+    ----------
+    spectra : dict of str to prr.metrics.Spectrum
+        The spectra by setting label; the label sets the colour.
+    joint : int
+        1 or 2.
+
+    Returns
+    -------
+    Figure
+    """
     j = joint - 1
     fig, ax = figure(width=7.0, height=4.0)
     for label, s in spectra.items():
@@ -659,7 +936,20 @@ def torque_spectra(spectra, joint):
 def isi_curves(curves, joint):
     """ISI_qi(t) of eq (40) per setting on a log scale (Figures 17 and 18).
 
-    `curves` maps a setting's label to (t, ISI of shape (n, 2)) (`prr.metrics.isi_curves`)."""
+    `curves` maps a setting's label to (t, ISI of shape (n, 2)) (`prr.metrics.isi_curves`).
+
+    Parameters
+    ----------
+    curves : dict of str to (ndarray, ndarray)
+        Times in s, shape (n,), and ISI in rad^2 s, shape (n, 2), by setting label; the
+        first sample is not drawn.
+    joint : int
+        1 or 2.
+
+    Returns
+    -------
+    Figure
+    """
     j = joint - 1
     fig, ax = figure(width=7.0, height=3.6)
     top = 0.0
@@ -676,7 +966,20 @@ def decay_vs_damping(panels):
     """Decay rate of the PR+G loop against the plant's effective damping, one panel per
     joint. `panels` is a list of dicts with keys ``title``, ``damping`` (c values, 1/s),
     ``curves`` (label -> decay rates), ``design`` (2 delta nu), ``sigma`` (sigma*) and
-    optionally ``simulated`` (c values, rates) drawn as points."""
+    optionally ``simulated`` (c values, rates) drawn as points.
+
+    Parameters
+    ----------
+    panels : list of dict
+        One panel per dict: ``title`` (str), ``damping`` (array_like, c in 1/s),
+        ``curves`` (dict of str to array_like, decay rates in 1/s at each c, at most
+        four), ``design`` (float, 2 delta nu in 1/s) and ``sigma`` (float, sigma* in
+        1/s), marked as a star, and optionally ``simulated`` (array_like, array_like).
+
+    Returns
+    -------
+    Figure
+    """
     fig, axes = figure(1, len(panels), width=4.8 * len(panels), height=3.8)
     for ax, p in zip(np.atleast_1d(axes), panels):
         for (label, rates), style in zip(p["curves"].items(), ("-", "--", ":", "-.")):
@@ -693,7 +996,21 @@ def decay_vs_damping(panels):
 @styled
 def damping_responses(t, responses, rates):
     """|e(t)| on a log scale for several plant dampings, each beside e^{-rate t}.
-    `responses` maps label -> e(t), `rates` label -> predicted decay rate."""
+    `responses` maps label -> e(t), `rates` label -> predicted decay rate.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Times in s.
+    responses : dict of str to ndarray
+        The error in rad at `t` per label; each envelope starts at its |e[0]|.
+    rates : dict of str to float
+        The predicted decay rate in 1/s per label, one for every label of `responses`.
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=7.0, height=3.8)
     cmap = plt.get_cmap("viridis")
     for i, (label, e) in enumerate(responses.items()):
@@ -708,7 +1025,22 @@ def damping_responses(t, responses, rates):
 @styled
 def resolution_sweep(counts, values, ylabel):
     """A measure against the encoder's counts per revolution (log-log), one line per
-    controller: `values` maps label -> sequence, one entry per entry of `counts`."""
+    controller: `values` maps label -> sequence, one entry per entry of `counts`.
+
+    Parameters
+    ----------
+    counts : sequence of float
+        Encoder counts per revolution.
+    values : dict of str to sequence of float
+        The measure at each entry of `counts`, per controller label; the label sets the
+        colour.
+    ylabel : str
+        Label of the y axis: the measure and its unit.
+
+    Returns
+    -------
+    Figure
+    """
     fig, ax = figure(width=6.4, height=3.6)
     for label, y in values.items():
         ax.loglog(counts, y, "o-", color=_setting_color(label), label=label)
