@@ -5,6 +5,8 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 HTML   := _build/html
 PORT   ?= 8000
+# The oldest Python the pinned requirements install on (Debian 12's own python3 is 3.11.2).
+PYTHON_MIN ?= 3.11
 # Strict: a fresh build (--all: every chapter re-executes) in which any Sphinx warning,
 # unresolved references included, fails.
 JB_FLAGS := --all --warningiserror --nitpick --keep-going
@@ -13,7 +15,22 @@ JB_FLAGS := --all --warningiserror --nitpick --keep-going
 
 venv: $(STAMP)
 
+# `need COMMAND PACKAGE`: the command is there, or (as root) apt-get installs Debian's package,
+# or make stops with one line naming what is missing.
+need = command -v $(1) >/dev/null || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null \
+	&& apt-get update -q && apt-get install -y -q $(2) && command -v $(1) >/dev/null; } \
+	|| { echo "make: '$(1)' is missing: install Debian's '$(2)' package (as root: apt-get install $(2))" >&2; exit 1; }
+
+# One line, before anything is installed, when the Python found cannot make the venv.
+PYTHON_CHECK := import sys, importlib.util as u; m = tuple(map(int, '$(PYTHON_MIN)'.split('.'))); \
+	v = '.'.join(map(str, sys.version_info[:3])); \
+	sys.exit('make: %s is Python %s; the book needs Python $(PYTHON_MIN) or newer (make PYTHON=/path/to/python3)' % (sys.executable, v) \
+	if sys.version_info[:len(m)] < m else 'make: %s has no venv module with pip (Debian: apt-get install python3-venv)' % sys.executable \
+	if not (u.find_spec('venv') and u.find_spec('ensurepip')) else None)
+
 $(STAMP): requirements.txt pyproject.toml
+	@command -v $(PYTHON) >/dev/null || { echo "make: '$(PYTHON)' is not found: the book needs Python $(PYTHON_MIN) or newer (make PYTHON=/path/to/python3)" >&2; exit 1; }
+	@test -x $(BIN)/python || $(PYTHON) -c "$(PYTHON_CHECK)"
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --editable .
@@ -24,7 +41,7 @@ $(STAMP): requirements.txt pyproject.toml
 VENDOR  := $(VENV)/vendor
 NPM_PKGS := mathjax@3.2.2 requirejs@2.3.7 @jupyter-widgets/html-manager@1.0.15
 $(VENDOR)/.fetched: Makefile
-	@command -v npm >/dev/null || { apt-get update -q && apt-get install -y -q npm; }
+	@$(call need,npm,npm)
 	rm -rf $(VENDOR) && mkdir -p $(VENDOR)/packs $(VENDOR)/static
 	cd $(VENDOR)/packs && npm pack --silent $(NPM_PKGS) >/dev/null
 	tar -xzf $(VENDOR)/packs/mathjax-*.tgz -C $(VENDOR)/packs && mv $(VENDOR)/packs/package/es5 $(VENDOR)/static/mathjax
@@ -40,8 +57,9 @@ book: $(STAMP) $(VENDOR)/.fetched
 	@echo "The book is built: open $(CURDIR)/$(HTML)/index.html (or run 'make serve')."
 
 # The browser test drives Debian's chromium (never a downloaded browser build).
+CHROMIUM ?= chromium
 browser:
-	@command -v chromium >/dev/null || { apt-get update -q && apt-get install -y -q chromium; }
+	@$(call need,$(CHROMIUM),chromium)
 
 test: $(STAMP) browser
 	$(BIN)/python -m pytest
