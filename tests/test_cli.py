@@ -43,7 +43,6 @@ def test_tune_table(capsys):
     (["tune", "--nu", "abc"], "prr tune: error: argument --nu: invalid float value: 'abc'"),
     (["tune", "--nu", "nan"], "prr tune: error: nu must be finite"),
     (["tune", "--bogus"], "prr: error: unrecognized arguments: --bogus"),
-    ([], "prr: error: the following arguments are required: command"),
 ])
 def test_bad_input_exits_2_with_one_line(args, message):
     result = run(*args)
@@ -121,3 +120,29 @@ def test_bench_commands_bad_input_exits_2_with_one_line(args, message):
     assert result.stdout == ""
     assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
     assert result.stderr.startswith(message), result.stderr
+
+
+@pytest.mark.parametrize("args", [[], ["--help"]])
+def test_bare_prr_prints_the_usage_and_the_commands(args):
+    result = run(*args)
+    assert result.returncode == 0 and result.stderr == ""
+    assert result.stdout.startswith("usage: prr [-h] [--version]")
+    for command in ("tune", "simulate", "figures"):
+        assert command in result.stdout
+
+
+def test_version():
+    import importlib.metadata
+
+    result = run("--version")
+    assert result.returncode == 0
+    assert result.stdout == f"prr {importlib.metadata.version('prr')}\n"
+
+
+def test_a_closed_pipe_ends_quietly():
+    """The reader closes its end before prr writes (as `head` does after its lines)."""
+    with subprocess.Popen([PRR, "tune"], stdout=subprocess.PIPE, stderr=subprocess.PIPE) as process:
+        process.stdout.close()
+        stderr = process.stderr.read().decode()
+        assert process.wait(timeout=60) == 141
+    assert stderr == ""

@@ -12,7 +12,11 @@ test bench (`prr.hardware.Bench.paper`) and prints the summary metrics of
 reproduces a paper figure, fig03.png ... fig18.png (7 and 10 from the bench), with a
 progress bar on stderr.
 
+``prr`` alone prints the usage and the commands; ``prr --version`` prints the version.
+
 Bad input ends with a one-line message on stderr and exit status 2, never a traceback.
+Output piped into a reader that stops early (``prr tune | head -1``) ends quietly with
+exit status 141, as a program killed by SIGPIPE does.
 
 Examples
 --------
@@ -21,6 +25,7 @@ Examples
 0
 """
 import argparse
+import importlib.metadata
 import json
 import os
 import sys
@@ -46,6 +51,7 @@ class _UsageError(Exception):
 
 def _parser():
     parser = _Parser(prog="prr", description="Proportional Retarded control of a 2-DOF arm.")
+    parser.add_argument("--version", action="version", version=f"prr {importlib.metadata.version('prr')}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     tune = commands.add_parser(
@@ -214,9 +220,20 @@ def _tune(args):
 def main(argv=None):
     """Run the command line with `argv` (default: sys.argv[1:]); return the exit status."""
     parser = _parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        args = parser.parse_args(argv)
-        print(args.run(args))
+        if not argv:
+            print(parser.format_help(), end="")
+        else:
+            args = parser.parse_args(argv)
+            print(args.run(args))
+        # Flushed here, so that a closed pipe is met inside the try, not at interpreter exit.
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # The reader has gone: what is still buffered goes to /dev/null, so that Python's
+        # final flush does not print a second error.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except _UsageError as error:
         print(error, file=sys.stderr)
         return 2
