@@ -25,6 +25,7 @@ sphinx:
     page_scripts: book/_ext
     notebook_downloads: book/_ext
     api_docstrings: book/_ext
+    reader_layout: book/_ext
   config:
     nitpicky: true
     # API reference: numpydoc sections as plain text (no cross-references to numpy types,

@@ -3,7 +3,12 @@
 Every page of the table of contents is served from localhost and opened; a page passes
 when it logs no console error, no request fails, nothing is requested outside
 localhost, its math is rendered by MathJax and every image has loaded. Screenshots of
-the pages are saved under _build/screenshots for inspection.
+the pages are saved under _build/screenshots for inspection, at a phone's width (390 px)
+and a desktop's (1280 px) for every page.
+
+At both widths a page must not scroll sideways, source code must wrap in its column
+(outputs, preformatted tables, may scroll in their own box), and the visible sidebar
+toggle must open and close the table of contents.
 """
 import functools
 import http.server
@@ -15,6 +20,7 @@ from conftest import ROOT, VISIBLE_PANE, Visit, toc_files
 
 SCREENSHOTS = ROOT / "_build" / "screenshots"
 EQUATION_PAGES = ["book/formulation", "book/pr_controller", "book/tuning"]
+WIDTHS = {"phone": 390, "desktop": 1280}
 
 
 @pytest.fixture(scope="module")
@@ -97,3 +103,97 @@ def test_static_sigma_sliders_change_the_figure(server, browser):
     assert any(f"sigma* = {expected.sigma:.3f}" in line for line in after["lines"])
     assert not any(f"sigma* = {expected.sigma:.3f}" in line for line in before["lines"])
     assert visit.errors == [] and visit.failed == [] and visit.outside == []
+
+
+# What makes a page wider than the window, and source code blocks that do not fit their column.
+LAYOUT = """() => {
+  const width = document.documentElement.clientWidth;
+  const scrolls = el => { for (let e = el.parentElement; e; e = e.parentElement) {
+      const o = getComputedStyle(e).overflowX; if (o === "auto" || o === "scroll") return true; } return false; };
+  const describe = el => el.tagName.toLowerCase() + (el.id ? "#" + el.id : "") +
+      (el.className && typeof el.className === "string" ? "." + el.className.trim().split(/\\s+/).join(".") : "");
+  const wide = Array.from(document.body.querySelectorAll("*")).filter(el => {
+      const r = el.getBoundingClientRect();
+      return r.width > 0 && r.right > width + 1 && !scrolls(el);
+  }).map(describe);
+  const code = Array.from(document.querySelectorAll("div.highlight pre")).filter(pre =>
+      pre.offsetParent !== null && !pre.closest(".cell_output") && pre.scrollWidth > pre.clientWidth + 1
+  ).map(pre => pre.innerText.split("\\n").reduce((a, b) => a.length >= b.length ? a : b));
+  return {page: document.documentElement.scrollWidth, width, wide: wide.slice(0, 10), code};
+}"""
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+@pytest.mark.parametrize("name", toc_files() + ["genindex", "py-modindex", "search"])
+def test_page_fits_the_width_and_code_wraps(server, browser, name, width):
+    visit = Visit(browser, f"{server}/{name}.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        page.wait_for_timeout(300)
+        layout = page.evaluate(LAYOUT)
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / f"{name.replace('/', '_')}-{width}px.png"), full_page=True)
+    finally:
+        page.close()
+    assert layout["page"] <= layout["width"], layout["wide"]
+    assert layout["code"] == []
+
+
+SIDEBAR_LINK = "#pst-primary-sidebar-modal a.reference.internal, #pst-primary-sidebar a.reference.internal"
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+def test_the_visible_sidebar_toggle_opens_and_closes_the_navigation(server, browser, width):
+    visit = Visit(browser, f"{server}/book/tuning.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        toggles = page.locator(".primary-toggle").filter(visible=True)
+        assert toggles.count() == 1
+        link = page.locator(SIDEBAR_LINK).filter(has_text="Sigma-stable regions")
+        was_visible = link.is_visible()
+        toggles.first.click()
+        page.wait_for_timeout(500)
+        opened = link.is_visible()
+        dialog_open = page.evaluate("document.getElementById('pst-primary-sidebar-modal').open")
+        if dialog_open:  # a modal on a phone: Escape closes it, as does a click beside it
+            page.keyboard.press("Escape")
+        else:
+            toggles.first.click()
+        page.wait_for_timeout(500)
+        closed_again = link.is_visible()
+        if dialog_open:  # once more, with a click on the backdrop
+            toggles.first.click()
+            page.wait_for_timeout(300)
+            reopened = link.is_visible()
+            page.mouse.click(width - 5, 450)
+            page.wait_for_timeout(300)
+            assert reopened and not link.is_visible()
+            link_target = None
+        else:
+            link_target = was_visible
+    finally:
+        page.close()
+    if width == WIDTHS["phone"]:
+        # Hidden at first; the toggle opens it as a dialog; Escape closes it.
+        assert (was_visible, opened, dialog_open, closed_again) == (False, True, True, False)
+    else:
+        # Shown at first; the toggle hides it (no dialog) and shows it again.
+        assert (link_target, opened, dialog_open, closed_again) == (True, False, False, True)
+    assert visit.errors == []
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+def test_one_search_box_is_visible(server, browser, width):
+    visit = Visit(browser, f"{server}/book/tuning.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        boxes = page.locator(".search-button, .search-button-field, form.bd-search").filter(visible=True).count()
+    finally:
+        page.close()
+    assert boxes == 1
