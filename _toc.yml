@@ -26,3 +26,4 @@ parts:
     chapters:
       - file: book/api
       - file: book/bibliography
+      - file: book/citing
