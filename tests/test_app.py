@@ -51,7 +51,7 @@ def test_app_serves_live_dashboards(app, browser):
     try:
         page.wait_for_selector(".widget-image", timeout=120000)
         before = page.evaluate(VISIBLE_PANE)
-        page.locator(".widget-hslider").filter(has_text="nu").first.locator(".noUi-handle").focus()
+        page.locator(".widget-hslider").filter(has_text="natural frequency").first.locator(".noUi-handle").focus()
         page.keyboard.press("ArrowRight")
         page.wait_for_function(f"({VISIBLE_PANE})().images[0] !== {before['images'][0]!r}", timeout=30000)
         after = page.evaluate(VISIBLE_PANE)

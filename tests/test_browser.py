@@ -14,6 +14,7 @@ import functools
 import http.server
 import threading
 
+import playwright.sync_api
 import pytest
 
 from conftest import ROOT, VISIBLE_PANE, Visit, toc_files
@@ -86,7 +87,7 @@ def test_static_sigma_sliders_change_the_figure(server, browser):
     try:
         page.wait_for_selector(".widget-image", timeout=20000)
         before = page.evaluate(VISIBLE_PANE)
-        nu_slider = page.locator(".widget-hslider").filter(has_text="nu").first
+        nu_slider = page.locator(".widget-hslider").filter(has_text="natural frequency").first
         nu_slider.locator(".noUi-handle").focus()
         page.keyboard.press("ArrowRight")
         page.wait_for_function(f"({VISIBLE_PANE})().images[0] !== {before['images'][0]!r}", timeout=5000)
@@ -119,8 +120,16 @@ LAYOUT = """() => {
   const code = Array.from(document.querySelectorAll("div.highlight pre")).filter(pre =>
       pre.offsetParent !== null && !pre.closest(".cell_output") && pre.scrollWidth > pre.clientWidth + 1
   ).map(pre => pre.innerText.split("\\n").reduce((a, b) => a.length >= b.length ? a : b));
-  return {page: document.documentElement.scrollWidth, width, wide: wide.slice(0, 10), code};
+  // Images a reader (or a screen reader) meets: the visible ones.
+  const alts = Array.from(document.querySelectorAll("article img, .bd-article img"))
+      .filter(i => i.offsetParent !== null).map(i => i.alt || "");
+  return {page: document.documentElement.scrollWidth, width, wide: wide.slice(0, 10), code, alts};
 }"""
+
+
+def describes(alt):
+    """Alt text that says something: words, not a file name."""
+    return len(alt.split()) >= 3 and not alt.rstrip().endswith((".png", ".svg", ".jpg")) and "_images/" not in alt
 
 
 @pytest.mark.book
@@ -139,6 +148,7 @@ def test_page_fits_the_width_and_code_wraps(server, browser, name, width):
         page.close()
     assert layout["page"] <= layout["width"], layout["wide"]
     assert layout["code"] == []
+    assert [alt for alt in layout["alts"] if not describes(alt)] == []
 
 
 SIDEBAR_LINK = "#pst-primary-sidebar-modal a.reference.internal, #pst-primary-sidebar a.reference.internal"
@@ -197,3 +207,64 @@ def test_one_search_box_is_visible(server, browser, width):
     finally:
         page.close()
     assert boxes == 1
+
+
+SLIDERS = """() => Array.from(document.querySelectorAll('.widget-slider')).filter(b => b.offsetParent !== null).map(b => {
+  const r = b.querySelector('.widget-readout');
+  const track = b.querySelector('.noUi-target').getBoundingClientRect();
+  const h = b.querySelector('.noUi-handle');
+  return {label: b.querySelector('.widget-label').textContent.trim(),
+          value: (r.tagName === 'INPUT' ? r.value : r.textContent).trim(),
+          valuetext: h.getAttribute('aria-valuetext'), track: track.width, right: track.right,
+          readout_right: r.getBoundingClientRect().right};
+})"""
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+@pytest.mark.parametrize("name", ["book/sigma_regions", "book/dashboards"])
+def test_sliders_are_named_with_their_value_and_fit_the_screen(server, browser, name, width):
+    visit = Visit(browser, f"{server}/{name}.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        page.wait_for_selector(".widget-slider .noUi-handle", timeout=20000)
+        page.wait_for_timeout(500)
+        sliders = page.evaluate(SLIDERS)
+        handles = page.locator(".widget-slider .noUi-handle").filter(visible=True)
+        for i, slider in enumerate(sliders):
+            # The name a screen reader announces, as the browser computes it.
+            playwright.sync_api.expect(handles.nth(i)).to_have_accessible_name(f"{slider['label']}: {slider['value']}")
+        # A move is announced with the new value.
+        handles.first.focus()
+        page.keyboard.press("ArrowRight")
+        page.wait_for_timeout(500)
+        moved = page.evaluate(SLIDERS)[0]
+        playwright.sync_api.expect(handles.first).to_have_accessible_name(f"{moved['label']}: {moved['value']}")
+        nulls = page.evaluate("document.querySelectorAll('[title=\"null\"]').length")
+        widget_alts = page.evaluate("Array.from(document.querySelectorAll('.widget-image'))"
+                                    ".filter(i => i.offsetParent !== null).map(i => i.alt)")
+    finally:
+        page.close()
+    assert sliders and all(s["valuetext"] == s["value"] for s in sliders)
+    assert moved["value"] != sliders[0]["value"]
+    # Greek letters and their meaning, not "nu [rad/s]".
+    assert {s["label"].split()[0] for s in sliders} >= {"ν", "δ", "κ"}
+    assert all(s["track"] >= 100 for s in sliders), [(s["label"], s["track"]) for s in sliders]
+    assert all(s["right"] <= width and s["readout_right"] <= width for s in sliders)
+    assert nulls == 0
+    assert widget_alts and all(describes(alt) for alt in widget_alts)
+
+
+@pytest.mark.book
+def test_search_snippets_show_no_raw_tex(server, browser):
+    visit = Visit(browser, f"{server}/search.html?q=decay+rate")
+    page = visit.page
+    try:
+        page.wait_for_selector("ul.search li p.context", timeout=20000)
+        page.wait_for_timeout(1000)
+        snippets = page.locator("ul.search li p.context").all_inner_texts()
+    finally:
+        page.close()
+    assert snippets
+    assert [s for s in snippets if "\\" in s] == []

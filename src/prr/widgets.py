@@ -43,6 +43,11 @@ EXPLORER_GRID = {"nu": (30.0, 40.0, 50.0, 60.0, 70.0), "delta": (0.3, 0.5, 0.7, 
                  "kappa": (0.0, 100.0, 196.0, 400.0, 800.0)}
 """Slider positions of `sigma_explorer`; the paper's design of the joint is added to them."""
 
+LABELS = {"nu": "ν natural frequency [rad/s]", "delta": "δ damping ratio",
+          "kappa": "κ extra stiffness [1/s²]", "damping": "c plant damping [1/s]",
+          "omega_c": "ω_c PD+G filter cut-off [rad/s]", "ppr": "encoder [pulses/rev]"}
+"""Slider labels: the symbol of the paper and what it means (and, as a tooltip, the same)."""
+
 U_MAX, V_MAX = 2.75, 2.3
 """The window of the pictures in units of the optimum: kR / kR* <= U_MAX, T / T* <= V_MAX."""
 
@@ -133,9 +138,14 @@ class SigmaDashboard:
         self.joint, self.n_map, self.dpi = joint, int(n_map), int(dpi)
         style = {"description_width": "initial"}
         self.sliders = {
-            "nu": w.FloatSlider(value=d.nu[joint], min=10, max=100, step=1, description="nu [rad/s]", style=style),
-            "delta": w.FloatSlider(value=d.delta[joint], min=0.05, max=1.5, step=0.05, description="delta", style=style),
-            "kappa": w.FloatSlider(value=d.kappa[joint], min=0, max=2000, step=10, description="kappa [1/s^2]", style=style),
+            # Steps that hold the paper's values (nu = 50, 45; delta = 0.7; kappa = 196):
+            # the browser rounds a value to the step, a kappa step of 10 showed 200.
+            "nu": w.FloatSlider(value=d.nu[joint], min=10, max=100, step=1, description=LABELS["nu"],
+                                tooltip=LABELS["nu"], style=style),
+            "delta": w.FloatSlider(value=d.delta[joint], min=0.05, max=1.5, step=0.05, description=LABELS["delta"],
+                                   tooltip=LABELS["delta"], style=style),
+            "kappa": w.FloatSlider(value=d.kappa[joint], min=0, max=2000, step=1, description=LABELS["kappa"],
+                                   tooltip=LABELS["kappa"], style=style),
         }
         self.label = w.HTML()
         self.image = w.Image(format="png")
@@ -181,8 +191,13 @@ class SigmaDashboard:
         title = (f"q{self.joint + 1}: nu = {nu:g}, delta = {delta:g}, kappa = {kappa:g}:  "
                  f"sigma* = {opt.sigma:.3f} 1/s at kR* = {opt.kR:.3f}, T* = {opt.T * 1e3:.2f} ms")
         self.image.value = self.figure.update(curves, -alpha / opt.sigma, title)
+        # The picture's text alternative rides in the line, hidden; the book's page script
+        # makes it the image's alt (an Image tooltip breaks the static widget manager).
+        alt = (f"Sigma-stable regions of joint {self.joint + 1} in the (kR, T) plane, with boundaries "
+               f"for sigma = 0.3 to 0.99 sigma*, for {title.split(': ', 1)[1]}")
         self.label.value = (f"kP = {g.kP:.1f} 1/s<sup>2</sup>, sigma* = {opt.sigma:.3f} 1/s, "
-                            f"kR* = {opt.kR:.3f} 1/s<sup>2</sup>, T* = {opt.T * 1e3:.2f} ms")
+                            f"kR* = {opt.kR:.3f} 1/s<sup>2</sup>, T* = {opt.T * 1e3:.2f} ms"
+                            f"<span class='prr-figure-alt' hidden>{alt}</span>")
         return opt
 
     def _ipython_display_(self):
@@ -259,11 +274,10 @@ class SigmaExplorer:
         bar(None)
 
         style = {"description_width": "initial"}
-        labels = {"nu": "nu [rad/s]", "delta": "delta", "kappa": "kappa [1/s^2]"}
         self.sliders = {
             k: w.SelectionSlider(options=[(f"{v:g}", i) for i, v in enumerate(self.values[k])],
                                  index=self.values[k].index(float(start[k])),
-                                 description=labels[k], style=style, continuous_update=False)
+                                 description=LABELS[k], tooltip=LABELS[k], style=style, continuous_update=False)
             for k in start
         }
         index = {k: self.sliders[k].index for k in start}
@@ -342,14 +356,19 @@ class TrackingDashboard:
         style = {"description_width": "initial"}
         slider = dict(style=style, continuous_update=False)
         self.sliders = {
-            "nu": w.FloatSlider(value=d.nu[0], min=20, max=80, step=1, description="nu [rad/s]", **slider),
-            "delta": w.FloatSlider(value=d.delta[0], min=0.1, max=1.0, step=0.05, description="delta", **slider),
-            "kappa": w.FloatSlider(value=d.kappa[0], min=0, max=2000, step=10, description="kappa [1/s^2]", **slider),
-            "damping": w.FloatSlider(value=0.0, min=0, max=80, step=1, description="plant damping c [1/s]", **slider),
+            "nu": w.FloatSlider(value=d.nu[0], min=20, max=80, step=1, description=LABELS["nu"],
+                                tooltip=LABELS["nu"], **slider),
+            "delta": w.FloatSlider(value=d.delta[0], min=0.1, max=1.0, step=0.05, description=LABELS["delta"],
+                                   tooltip=LABELS["delta"], **slider),
+            "kappa": w.FloatSlider(value=d.kappa[0], min=0, max=2000, step=1, description=LABELS["kappa"],
+                                   tooltip=LABELS["kappa"], **slider),
+            "damping": w.FloatSlider(value=0.0, min=0, max=80, step=1, description=LABELS["damping"],
+                                     tooltip=LABELS["damping"], **slider),
             "omega_c": w.Dropdown(options=[("300", 300.0), ("100", 100.0), ("no filter", None)],
-                                  value=params.PAPER_CUTOFF, description="PD omega_c [rad/s]", style=style),
+                                  value=params.PAPER_CUTOFF, description=LABELS["omega_c"],
+                                  tooltip=LABELS["omega_c"], style=style),
             "ppr": w.Dropdown(options=[300, 1000, 2500, 10000], value=params.ENCODER.ppr,
-                              description="encoder [pulses/rev]", style=style),
+                              description=LABELS["ppr"], tooltip=LABELS["ppr"], style=style),
         }
         self.label = w.HTML()
         self.image = w.Image(format="png")
@@ -418,11 +437,13 @@ class TrackingDashboard:
             rms = np.sqrt(np.mean(run.tau**2, axis=0))
             lines.append(f"{name}: peak |e| = {peak[0]:.3f}, {peak[1]:.3f} mrad; "
                          f"torque RMS = {rms[0]:.3f}, {rms[1]:.3f} N m")
-        self.label.value = "<br>".join(lines)
+        label = "<br>".join(lines)
         omega_c = "no filter" if values["omega_c"] is None else f"omega_c = {values['omega_c']:g}"
         title = (f"nu = {values['nu']:g}, delta = {values['delta']:g}, kappa = {values['kappa']:g}, "
                  f"c = {values['damping']:g} 1/s, {omega_c}, {values['ppr']} pulses/rev")
         self.image.value = self.figure.update(runs["pd"], runs["pr"], title)
+        alt = f"Tracking errors and torques of PD+G and PR+G on both joints for {title}"
+        self.label.value = label + f"<span class='prr-figure-alt' hidden>{alt}</span>"
         return runs
 
     def _ipython_display_(self):
