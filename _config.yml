@@ -26,6 +26,7 @@ sphinx:
     notebook_downloads: book/_ext
     api_docstrings: book/_ext
     reader_layout: book/_ext
+    notebook_editions: book/_ext
   config:
     nitpicky: true
     # API reference: numpydoc sections as plain text (no cross-references to numpy types,
@@ -50,6 +51,10 @@ sphinx:
     # Markdown that cells display (tables) is parsed as MyST, which has tables.
     nb_render_markdown_format: myst
     exercise_style: solution_follow_exercise
+    # Citations read "(Ramírez et al., 2016)" and the list is sorted by author, not
+    # labelled with keys such as [RamirezMondieGS16].
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
     # Served from the book (fetched by `make book` into .venv/vendor), so reading the
     # book needs no network: MathJax 3, require.js and the ipywidgets HTML manager.
     html_static_path: [.venv/vendor/static]

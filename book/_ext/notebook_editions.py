@@ -1,0 +1,427 @@
+"""Student and instructor editions of every chapter, as plain Jupyter notebooks.
+
+A chapter is a MyST Markdown notebook; opened in plain Jupyter its Markdown shows raw
+MyST (``{exercise}`` fences, ``{eq}`` roles), and its solutions are ordinary visible
+cells. At build time each chapter is converted (jupytext) and its Markdown rendered to
+plain Markdown that any Jupyter shows:
+
+- exercises become "**Exercise n**" paragraphs, numbered as in the chapter;
+- displayed equations become ``$$ ... \\tag{22} $$`` with the paper's number, and
+  ``{eq}``, ``{numref}``, ``{ref}``, ``{cite}`` and ``{glue:text}`` become the text the
+  book shows ("(22)", "Fig. 5", the section title, "(Ramírez et al., 2016)", the glued
+  value of the executed chapter); other directives become quotes with their title;
+- the student edition drops every cell between ``solution-start`` and ``solution-end``;
+  the instructor edition keeps them under "**Solution to Exercise n**";
+- a first code cell says how to install `prr` and stops with that message if it is
+  missing.
+
+The editions are written (atomically) to ``_editions/student/<page>.ipynb`` and
+``_editions/instructor/<page>.ipynb`` in the HTML output, offered in the page's download
+menu, and listed by the ``notebook-editions`` directive (the instructors' page). They
+carry no outputs: they are meant to be run.
+"""
+import os
+import re
+import tempfile
+from pathlib import Path
+
+import jupytext
+import nbformat
+from docutils import nodes
+from docutils.parsers.rst import Directive
+
+EDITIONS = ("student", "instructor")
+
+INSTALL_NOTE = """\
+**Before you start.** This notebook needs the `prr` package and its dependencies (numpy,
+scipy, matplotlib, sympy, control, ipywidgets). In a clone of the book's repository, run
+`make venv` and open the notebook with that environment's Jupyter, or install them into
+your own environment with `python3 -m pip install -r requirements.txt -e .` from the
+repository's top directory. The next cell checks that `prr` can be imported."""
+
+INSTALL_CHECK = """\
+import importlib.util
+
+if importlib.util.find_spec("prr") is None:
+    raise ModuleNotFoundError(
+        "This notebook needs the prr package: in a clone of the book's repository run "
+        "`python3 -m pip install -r requirements.txt -e .` (or `make venv`), then restart the kernel.")"""
+
+_FENCE = re.compile(r"^(?P<indent>[ \t]*)(?P<fence>`{3,}|:{3,})\{(?P<name>[\w:-]+)\}[ \t]*(?P<arg>.*)$")
+_ROLE = re.compile(r"\{(?P<role>[\w:-]+)\}`(?P<content>[^`]*)`")
+_TARGET = re.compile(r"^\([^)\s]+\)=[ \t]*$")
+_OPTION = re.compile(r"^:(?P<key>[\w-]+):[ \t]*(?P<value>.*)$")
+_TITLED = {"note": "Note", "warning": "Warning", "tip": "Tip", "important": "Important",
+           "hint": "Hint", "caution": "Caution", "attention": "Attention", "seealso": "See also"}
+
+
+class _Context:
+    """What the rendering needs from the build: labels, figure numbers, citations, glue."""
+
+    def __init__(self, app, docname):
+        env = app.env
+        self.docname = docname
+        self.std = env.get_domain("std")
+        self.fignumbers = env.toc_fignumbers
+        self.citations = _citation_labels(app)
+        self.glue = _glued_values(Path(app.outdir).parent / "jupyter_execute" / f"{docname}.ipynb")
+        self.exercises = {}
+
+    def ref(self, content):
+        text, label = _split_target(content)
+        if text:
+            return text
+        entry = self.std.labels.get(label)
+        return entry[2] if entry and entry[2] else label
+
+    def numref(self, content):
+        text, label = _split_target(content)
+        entry = self.std.labels.get(label) or self.std.anonlabels.get(label)
+        number = None
+        if entry:
+            docname, labelid = entry[0], entry[1]
+            number = self.fignumbers.get(docname, {}).get("figure", {}).get(labelid)
+        shown = "Fig. " + ".".join(map(str, number)) if number else label
+        if text:
+            return text.replace("%s", shown.removeprefix("Fig. ")) if "%s" in text else text
+        return shown
+
+    def cite(self, content):
+        keys = [k.strip() for k in content.split(",")]
+        return "(" + "; ".join(self.citations.get(k, k) for k in keys) + ")"
+
+    def glue_text(self, content):
+        name, _, spec = content.partition(":")
+        value = self.glue.get(name)
+        if value is None:
+            return f"`{name}`"
+        if spec:
+            try:
+                return format(float(value), spec)
+            except ValueError:
+                return value
+        return value
+
+
+def _split_target(content):
+    found = re.fullmatch(r"(?s)(.*?)\s*<([^<>]+)>", content)
+    return (found.group(1).strip(), found.group(2)) if found else ("", content.strip())
+
+
+def _citation_labels(app):
+    """Citation key to "Ramírez et al., 2016" (the book's author-year style)."""
+    from pybtex.database import parse_file
+
+    labels = {}
+    for bibfile in app.config.bibtex_bibfiles:
+        data = parse_file(str(Path(app.confdir) / bibfile))
+        for key, entry in data.entries.items():
+            people = entry.persons.get("author", [])
+            year = entry.fields.get("year", "")
+            if not people:
+                labels[key] = "*" + str(entry.fields.get("title", key)) + "*"
+                continue
+            last = " ".join(people[0].last_names).strip("{}")
+            names = last if len(people) == 1 else (
+                f"{last} and {' '.join(people[1].last_names)}" if len(people) == 2 else f"{last} et al.")
+            labels[key] = f"{names}, {year}" if year else names
+    return labels
+
+
+def _glued_values(executed):
+    """The text/plain of every glued output of the executed chapter, by name."""
+    values = {}
+    if not executed.is_file():
+        return values
+    notebook = nbformat.read(executed, as_version=4)
+    for cell in notebook.cells:
+        for output in cell.get("outputs", []):
+            name = output.get("metadata", {}).get("scrapbook", {}).get("name")
+            if name and "text/plain" in output.get("data", {}):
+                text = output["data"]["text/plain"]
+                text = text if isinstance(text, str) else "".join(text)
+                values[name] = text.strip().strip("'\"")
+    return values
+
+
+def _roles(text, ctx):
+    def replace(match):
+        role, content = match.group("role"), match.group("content")
+        if role == "eq":
+            label = content.strip()
+            return "(" + (label[3:] if label.startswith("eq-") else label) + ")"
+        if role == "math":
+            return f"${content}$"
+        if role in ("ref", "doc"):
+            return ctx.ref(content)
+        if role == "numref":
+            return ctx.numref(content)
+        if role.startswith("cite"):
+            return ctx.cite(content)
+        if role.startswith("glue"):
+            return ctx.glue_text(content)
+        return f"`{content}`"
+    return _ROLE.sub(replace, text)
+
+
+def _directive_body(lines):
+    """Options (":label: x") and the body of a directive."""
+    options, i = {}, 0
+    while i < len(lines) and _OPTION.match(lines[i]):
+        found = _OPTION.match(lines[i])
+        options[found.group("key")] = found.group("value")
+        i += 1
+    return options, lines[i:]
+
+
+def _closing(lines, start, fence):
+    char, width = fence[0], len(fence)
+    for j in range(start, len(lines)):
+        stripped = lines[j].strip()
+        if stripped and set(stripped) == {char} and len(stripped) >= width:
+            return j
+    return len(lines)
+
+
+class _Renderer:
+    """Renders a chapter's cells for one edition, keeping its state across cells."""
+
+    def __init__(self, ctx, edition):
+        self.ctx, self.edition = ctx, edition
+        self.in_solution = False
+        self.exercise_count = 0
+
+    def markdown(self, text):
+        """Plain Markdown of a MyST cell, split where solutions start and end:
+        a list of (in_solution, text) pieces."""
+        pieces, current = [], []
+        lines = text.split("\n")
+        i = 0
+        while i < len(lines):
+            line = lines[i]
+            if _TARGET.match(line):
+                i += 1
+                continue
+            opening = _FENCE.match(line)
+            if not opening:
+                current.append(line)
+                i += 1
+                continue
+            end = _closing(lines, i + 1, opening.group("fence"))
+            name, arg = opening.group("name"), opening.group("arg").strip()
+            indent = opening.group("indent")
+            options, body = _directive_body([line[len(indent):] if line.startswith(indent) else line.lstrip()
+                                             for line in lines[i + 1:end]])
+            i = end + 1
+            if name == "solution-start":
+                pieces.append((self.in_solution, "\n".join(current)))
+                current = []
+                self.in_solution = True
+                number = self.ctx.exercises.get(arg, "")
+                current.append(f"**Solution to Exercise {number}**".replace("  ", " "))
+            elif name == "solution-end":
+                pieces.append((self.in_solution, "\n".join(current)))
+                current = []
+                self.in_solution = False
+            else:
+                current.extend(indent + line if line else line
+                               for line in self._directive(name, arg, options, body))
+        pieces.append((self.in_solution, "\n".join(current)))
+        rendered = []
+        for solution, piece in pieces:
+            piece = _roles(piece, self.ctx).strip("\n")
+            if piece.strip():
+                rendered.append((solution, piece))
+        return rendered
+
+    def _directive(self, name, arg, options, body):
+        inner = self.markdown_inline("\n".join(body))
+        if name == "exercise":
+            self.exercise_count += 1
+            if "label" in options:
+                self.ctx.exercises[options["label"]] = self.exercise_count
+            title = f"**Exercise {self.exercise_count}**" + (f" ({arg})" if arg else "")
+            return [title, "", inner, ""]
+        if name == "math":
+            label = options.get("label", "")
+            tag = f" \\tag{{{label[3:] if label.startswith('eq-') else label}}}" if label else ""
+            return ["$$", inner.strip() + tag, "$$", ""]
+        if name in ("code-block", "code", "sourcecode"):
+            return [f"```{arg}", "\n".join(body), "```", ""]
+        if name in ("bibliography", "toctree", "tableofcontents", "notebook-editions"):
+            return []
+        title = arg or _TITLED.get(name, name.replace("-", " ").capitalize())
+        quoted = [f"> **{title}**", ">"] + [f"> {line}" if line else ">" for line in inner.split("\n")]
+        return quoted + [""]
+
+    def markdown_inline(self, text):
+        """A directive's body: nested directives rendered, solution markers not expected."""
+        saved = self.in_solution
+        pieces = self.markdown(text)
+        self.in_solution = saved
+        return "\n\n".join(piece for _, piece in pieces)
+
+
+def edition(app, docname, which):
+    """The `which` ("student" or "instructor") edition of chapter `docname`: a notebook."""
+    source = Path(app.env.doc2path(docname))
+    notebook = jupytext.read(source)
+    renderer = _Renderer(_Context(app, docname), which)
+    cells = []
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown":
+            for solution, text in renderer.markdown(cell.source):
+                if solution and which == "student":
+                    continue
+                cells.append(nbformat.v4.new_markdown_cell(text))
+        elif cell.cell_type == "code":
+            if renderer.in_solution and which == "student":
+                continue
+            code = nbformat.v4.new_code_cell(cell.source)
+            tags = [t for t in cell.metadata.get("tags", []) if t.startswith("raises-exception")]
+            if tags:
+                code.metadata["tags"] = tags
+            cells.append(code)
+    # The install note after the title cell.
+    cells[1:1] = [nbformat.v4.new_markdown_cell(INSTALL_NOTE), nbformat.v4.new_code_cell(INSTALL_CHECK)]
+    out = nbformat.v4.new_notebook(cells=cells)
+    out.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
+    out.metadata["language_info"] = {"name": "python"}
+    out.metadata["prr_edition"] = which
+    return out
+
+
+def _write_atomically(path, notebook):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            nbformat.write(notebook, handle)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def _is_notebook_chapter(app, docname):
+    path = Path(app.env.doc2path(docname))
+    return path.suffix == ".md" and "jupytext:" in path.read_text(encoding="utf-8")[:600]
+
+
+def edition_path(which, docname):
+    return f"_editions/{which}/{docname}.ipynb"
+
+
+def _add_editions(app, pagename, templatename, context, doctree):
+    if doctree is None or pagename not in app.env.found_docs or not _is_notebook_chapter(app, pagename):
+        return
+    for which in EDITIONS:
+        _write_atomically(Path(app.outdir) / edition_path(which, pagename), edition(app, pagename, which))
+    groups = [b for b in context.get("header_buttons", []) if b.get("label") == "download-buttons"]
+    if not groups:
+        return
+    root = context["pathto"]("", 1).rstrip("/") or "."
+    stem = pagename.split("/")[-1]
+    extra = [{"type": "link", "url": f"{root}/{edition_path(which, pagename)}",
+              "text": f"{which.capitalize()} notebook",
+              "tooltip": f"Download the {which} edition ({stem}-{which}.ipynb)"
+                         + (": no solutions" if which == "student" else ": with solutions"),
+              "icon": "fas fa-user-graduate" if which == "student" else "fas fa-chalkboard-user",
+              "label": f"download-{which}-button"} for which in EDITIONS]
+    buttons = groups[0]["buttons"]
+    buttons[1:1] = extra
+
+
+class NotebookEditions(Directive):
+    """A table of every chapter with links to its student and instructor notebooks."""
+
+    def run(self):
+        env = self.state.document.settings.env
+        here = env.docname
+        up = "../" * here.count("/")
+        table = nodes.table()
+        group = nodes.tgroup(cols=3)
+        table += group
+        for _ in range(3):
+            group += nodes.colspec(colwidth=1)
+        head = nodes.thead()
+        group += head
+        head += self._row([nodes.Text("chapter"), nodes.Text("student (no solutions)"),
+                           nodes.Text("instructor (with solutions)")])
+        body = nodes.tbody()
+        group += body
+        for docname in notebook_chapters(env.app):
+            links = [nodes.reference("", f"{docname.split('/')[-1]}.ipynb",
+                                     refuri=f"{up}{edition_path(which, docname)}") for which in EDITIONS]
+            chapter = nodes.reference("", "", internal=True, refdocname=docname,
+                                      refuri=f"{up}{docname}.html")
+            chapter += nodes.Text(docname.split("/")[-1])
+            body += self._row([chapter] + links)
+        return [table]
+
+    @staticmethod
+    def _row(cells):
+        row = nodes.row()
+        for content in cells:
+            entry = nodes.entry()
+            paragraph = nodes.paragraph()
+            paragraph += content
+            entry += paragraph
+            row += entry
+        return row
+
+
+def notebook_chapters(app):
+    """The chapters of `_toc.yml` that are notebooks, in reading order."""
+    import yaml
+
+    toc = yaml.safe_load((Path(app.confdir) / "_toc.yml").read_text(encoding="utf-8"))
+    pages = [toc["root"]] + [c["file"] for part in toc.get("parts", []) for c in part["chapters"]]
+    return [p for p in pages if "jupytext:" in (Path(app.confdir) / f"{p}.md").read_text(encoding="utf-8")[:600]]
+
+
+def setup(app):
+    # After sphinx-book-theme builds the download menu (priority 501).
+    app.connect("html-page-context", _add_editions, priority=502)
+    app.add_directive("notebook-editions", NotebookEditions)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
+
+
+class _PlainContext(_Context):
+    """Rendering without a Sphinx build: references show their text or label."""
+
+    def __init__(self, docname):  # noqa: super().__init__ needs the build
+        self.docname = docname
+        self.citations, self.glue, self.exercises = {}, {}, {}
+
+    def ref(self, content):
+        text, label = _split_target(content)
+        return text or label
+
+    def numref(self, content):
+        text, label = _split_target(content)
+        return text or label
+
+
+def plain_notebook(source):
+    """A chapter as a notebook with plain Markdown, every cell kept, no install cell:
+    what `make app` gives Voila (which shows Markdown as it is)."""
+    notebook = jupytext.read(source)
+    renderer = _Renderer(_PlainContext(Path(source).stem), "instructor")
+    cells = []
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown":
+            cells += [nbformat.v4.new_markdown_cell(text) for _, text in renderer.markdown(cell.source)]
+        else:
+            cells.append(cell)
+    notebook.cells = cells
+    return notebook
+
+
+if __name__ == "__main__":
+    # python book/_ext/notebook_editions.py CHAPTER.md OUT.ipynb  (used by `make app`)
+    import sys
+
+    source, target = sys.argv[1:3]
+    _write_atomically(Path(target), plain_notebook(source))

@@ -1,0 +1,90 @@
+"""The student and instructor notebooks made by the book build (book/_ext/notebook_editions.py).
+
+Each chapter has both editions; their Markdown is plain (no MyST markup left); the
+student edition holds none of the solutions' code and runs top to bottom in a fresh
+kernel, from a directory outside the repository, as a student's download would.
+"""
+import re
+
+import jupytext
+import nbformat
+import pytest
+
+from conftest import HTML, ROOT, toc_files
+
+MYST = re.compile(r"\{(exercise|solution-start|solution-end|math|code-cell|eq|numref|ref|cite|glue[:\w]*|doc)\}"
+                  r"|^\([\w-]+\)=\s*$", re.M)
+
+
+def chapters():
+    return [name for name in toc_files() if "jupytext:" in (ROOT / f"{name}.md").read_text()[:600]]
+
+
+def solution_code(name):
+    """The source of every code cell between solution-start and solution-end of a chapter."""
+    inside, code = False, []
+    for cell in jupytext.read(ROOT / f"{name}.md").cells:
+        if cell.cell_type == "markdown":
+            for marker in re.findall(r"\{(solution-start|solution-end)\}", cell.source):
+                inside = marker == "solution-start"
+        elif inside:
+            code.append(cell.source.strip())
+    return code
+
+
+def edition(name, which):
+    return nbformat.read(HTML / "_editions" / which / f"{name}.ipynb", as_version=4)
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("name", chapters())
+def test_both_editions_are_plain_and_offered(built, name):
+    page = (HTML / f"{name}.html").read_text()
+    up = "../" * name.count("/")
+    for which in ("student", "instructor"):
+        assert f'href="{up}_editions/{which}/{name}.ipynb"' in page
+        notebook = edition(name, which)
+        markdown = "\n".join(c.source for c in notebook.cells if c.cell_type == "markdown")
+        assert MYST.findall(markdown) == [], which
+        assert all(not c.get("outputs") for c in notebook.cells if c.cell_type == "code")
+        code = [c.source for c in notebook.cells if c.cell_type == "code"]
+        assert 'find_spec("prr")' in code[0] and "pip install" in code[0]
+    instructor = [c.source.strip() for c in edition(name, "instructor").cells if c.cell_type == "code"]
+    student_cells = edition(name, "student").cells
+    student = [c.source.strip() for c in student_cells if c.cell_type == "code"]
+    solutions = solution_code(name)
+    assert all(s in instructor for s in solutions)
+    assert [s for s in solutions if s in student] == []
+    student_text = "\n".join(c.source for c in student_cells if c.cell_type == "markdown")
+    assert "Solution to Exercise" not in student_text
+    if solutions:
+        assert "**Exercise 1**" in student_text
+
+
+@pytest.mark.book
+def test_the_instructors_page_lists_every_edition(built):
+    page = (HTML / "book" / "instructors.html").read_text()
+    for name in chapters():
+        for which in ("student", "instructor"):
+            assert f'href="../_editions/{which}/{name}.ipynb"' in page
+
+
+@pytest.mark.book
+def test_equations_and_figures_keep_the_books_numbers(built):
+    text = "\n".join(c.source for c in edition("book/tuning", "student").cells if c.cell_type == "markdown")
+    assert r"\tag{22}" in text and "(22)" in text
+    arm = "\n".join(c.source for c in edition("book/arm", "student").cells if c.cell_type == "markdown")
+    assert re.search(r"Fig\. B\d+", arm) and "fig-energy" not in arm
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("name", chapters())
+def test_student_edition_runs_top_to_bottom_in_a_fresh_kernel(built, name, tmp_path):
+    from nbclient import NotebookClient
+
+    notebook = edition(name, "student")
+    # Outside the repository, as a student's download runs.
+    NotebookClient(notebook, timeout=900, kernel_name="python3",
+                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    errors = [o for c in notebook.cells for o in c.get("outputs", []) if o.get("output_type") == "error"]
+    assert errors == []
