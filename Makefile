@@ -52,8 +52,10 @@ $(VENDOR)/.fetched: Makefile
 	rm -rf $(VENDOR)/packs
 	touch $@
 
-book: $(STAMP) $(VENDOR)/.fetched
+# The whole-book PDF is printed by Debian's chromium from the built pages (book/_ext/book_pdf.py).
+book: $(STAMP) $(VENDOR)/.fetched browser
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	$(BIN)/python book/_ext/book_pdf.py $(HTML)
 	@echo "The book is built: open $(CURDIR)/$(HTML)/index.html (or run 'make serve')."
 
 # The browser test drives Debian's chromium (never a downloaded browser build).
@@ -80,7 +82,7 @@ lab: $(STAMP)
 APP_PORT ?= 8866
 app: $(STAMP)
 	mkdir -p _build/app
-	$(BIN)/jupytext --to ipynb --output _build/app/dashboards.ipynb book/dashboards.md
+	$(BIN)/python book/_ext/notebook_editions.py book/dashboards.md _build/app/dashboards.ipynb
 	@echo "Serving the dashboards at http://127.0.0.1:$(APP_PORT)/ (Ctrl-C stops)."
 	$(BIN)/voila _build/app/dashboards.ipynb --no-browser --port=$(APP_PORT) --Voila.ip=127.0.0.1
 
