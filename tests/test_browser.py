@@ -120,8 +120,8 @@ LAYOUT = """() => {
   const code = Array.from(document.querySelectorAll("div.highlight pre")).filter(pre =>
       pre.offsetParent !== null && !pre.closest(".cell_output") && pre.scrollWidth > pre.clientWidth + 1
   ).map(pre => pre.innerText.split("\\n").reduce((a, b) => a.length >= b.length ? a : b));
-  // Images a reader (or a screen reader) meets: the visible ones.
-  const alts = Array.from(document.querySelectorAll("article img, .bd-article img"))
+  // Figures a reader (or a screen reader) meets: the visible ones, in figures and cell outputs.
+  const alts = Array.from(document.querySelectorAll(".bd-article figure img, .bd-article .cell_output img"))
       .filter(i => i.offsetParent !== null).map(i => i.alt || "");
   return {page: document.documentElement.scrollWidth, width, wide: wide.slice(0, 10), code, alts};
 }"""

@@ -30,6 +30,11 @@
       if (text && img.getAttribute("alt") !== text) img.setAttribute("alt", text);
     });
     document.querySelectorAll('[title="null"]').forEach(function (el) { el.removeAttribute("title"); });
+    // The module index's collapse toggles say what they do, not "-".
+    document.querySelectorAll("img.toggler").forEach(function (img) {
+      var alt = /minus/.test(img.src) ? "Collapse" : "Expand";
+      if (img.alt !== alt) img.alt = alt;
+    });
   }
   var pending = false;
   function schedule() {
@@ -41,7 +46,7 @@
     label();
     new MutationObserver(schedule).observe(document.body, {
       subtree: true, childList: true, characterData: true,
-      attributes: true, attributeFilter: ["aria-valuenow", "title", "class"]
+      attributes: true, attributeFilter: ["aria-valuenow", "title", "class", "src"]
     });
   });
 })();
