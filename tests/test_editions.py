@@ -88,3 +88,19 @@ def test_student_edition_runs_top_to_bottom_in_a_fresh_kernel(built, name, tmp_p
                    resources={"metadata": {"path": str(tmp_path)}}).execute()
     errors = [o for c in notebook.cells for o in c.get("outputs", []) if o.get("output_type") == "error"]
     assert errors == []
+
+
+def test_the_app_notebook_has_plain_markdown(tmp_path):
+    """`make app` gives Voila, which shows Markdown as it is, the dashboards page without MyST."""
+    import subprocess
+    import sys
+
+    target = tmp_path / "dashboards.ipynb"
+    subprocess.run([sys.executable, str(ROOT / "book" / "_ext" / "notebook_editions.py"),
+                    str(ROOT / "book" / "dashboards.md"), str(target)], check=True, timeout=60)
+    notebook = nbformat.read(target, as_version=4)
+    markdown = "\n".join(c.source for c in notebook.cells if c.cell_type == "markdown")
+    source = (ROOT / "book" / "dashboards.md").read_text()
+    assert MYST.search(source) and MYST.findall(markdown) == []
+    assert [c.source for c in notebook.cells if c.cell_type == "code"] == \
+        [c.source for c in jupytext.read(ROOT / "book" / "dashboards.md").cells if c.cell_type == "code"]

@@ -1,0 +1,50 @@
+"""`make app` stops cleanly on Ctrl-C, after a visit has started a kernel and its workers.
+
+When Voila stops, each kernel is shut down and its simulation workers get a SIGINT
+(from the terminal's Ctrl-C, and from the kernel's shutdown, which signals its process
+group even when Voila runs in a session of its own); each worker printed a
+KeyboardInterrupt traceback.
+"""
+import os
+import signal
+import subprocess
+import time
+import urllib.request
+
+import pytest
+
+from conftest import ROOT, Visit
+from test_app import free_port
+
+
+@pytest.mark.book
+@pytest.mark.xfail(strict=True, reason="the workers of prr.simulate's session pool do not ignore SIGINT, "
+                   "which the kernel's shutdown sends to its process group; the fix is in prr.simulate")
+def test_ctrl_c_stops_the_app_without_tracebacks(browser):
+    port = free_port()
+    process = subprocess.Popen(["make", "--no-print-directory", "app", f"APP_PORT={port}"], cwd=ROOT,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
+    url = f"http://127.0.0.1:{port}/"
+    try:
+        deadline = time.monotonic() + 120
+        while True:
+            try:
+                urllib.request.urlopen(url, timeout=5)
+                break
+            except OSError:
+                assert process.poll() is None and time.monotonic() < deadline, "make app did not serve"
+                time.sleep(1)
+        visit = Visit(browser, url)
+        try:
+            # Both dashboards drawn: the kernel has run the tracking simulation with its workers.
+            visit.page.wait_for_function("document.querySelectorAll('.widget-image').length >= 2", timeout=180000)
+        finally:
+            visit.page.close()
+        os.killpg(process.pid, signal.SIGINT)  # what Ctrl-C in the terminal does
+        output, _ = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.communicate()
+    text = output.decode(errors="replace")
+    assert "Traceback" not in text and "KeyboardInterrupt" not in text, text[-3000:]
