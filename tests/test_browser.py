@@ -157,42 +157,40 @@ SIDEBAR_LINK = "#pst-primary-sidebar-modal a.reference.internal, #pst-primary-si
 @pytest.mark.book
 @pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
 def test_the_visible_sidebar_toggle_opens_and_closes_the_navigation(server, browser, width):
+    expect = playwright.sync_api.expect
     visit = Visit(browser, f"{server}/book/tuning.html")
     page = visit.page
     try:
         page.set_viewport_size({"width": width, "height": 900})
         toggles = page.locator(".primary-toggle").filter(visible=True)
-        assert toggles.count() == 1
+        expect(toggles).to_have_count(1)
+        toggle = toggles.first
         link = page.locator(SIDEBAR_LINK).filter(has_text="Sigma-stable regions")
-        was_visible = link.is_visible()
-        toggles.first.click()
-        page.wait_for_timeout(500)
-        opened = link.is_visible()
-        dialog_open = page.evaluate("document.getElementById('pst-primary-sidebar-modal').open")
-        if dialog_open:  # a modal on a phone: Escape closes it, as does a click beside it
+        dialog = page.locator("#pst-primary-sidebar-modal")
+        if width == WIDTHS["phone"]:
+            # Hidden at first; the toggle opens it as a dialog; Escape closes it, and so
+            # does a tap beside it.
+            expect(link).to_be_hidden()
+            toggle.click()
+            expect(link).to_be_visible()
+            assert dialog.evaluate("d => d.open")
             page.keyboard.press("Escape")
-        else:
-            toggles.first.click()
-        page.wait_for_timeout(500)
-        closed_again = link.is_visible()
-        if dialog_open:  # once more, with a click on the backdrop
-            toggles.first.click()
-            page.wait_for_timeout(300)
-            reopened = link.is_visible()
+            expect(link).to_be_hidden()
+            assert not dialog.evaluate("d => d.open")
+            toggle.click()
+            expect(link).to_be_visible()
             page.mouse.click(width - 5, 450)
-            page.wait_for_timeout(300)
-            assert reopened and not link.is_visible()
-            link_target = None
+            expect(link).to_be_hidden()
         else:
-            link_target = was_visible
+            # Shown at first; the toggle hides it (no dialog) and shows it again.
+            expect(link).to_be_visible()
+            toggle.click()
+            expect(link).to_be_hidden()
+            assert not dialog.evaluate("d => d.open")
+            toggle.click()
+            expect(link).to_be_visible()
     finally:
         page.close()
-    if width == WIDTHS["phone"]:
-        # Hidden at first; the toggle opens it as a dialog; Escape closes it.
-        assert (was_visible, opened, dialog_open, closed_again) == (False, True, True, False)
-    else:
-        # Shown at first; the toggle hides it (no dialog) and shows it again.
-        assert (link_target, opened, dialog_open, closed_again) == (True, False, False, True)
     assert visit.errors == []
 
 
