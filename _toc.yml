@@ -27,3 +27,4 @@ parts:
     chapters:
       - file: book/api
       - file: book/bibliography
+      - file: book/citing

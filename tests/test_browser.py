@@ -3,18 +3,25 @@
 Every page of the table of contents is served from localhost and opened; a page passes
 when it logs no console error, no request fails, nothing is requested outside
 localhost, its math is rendered by MathJax and every image has loaded. Screenshots of
-the pages are saved under _build/screenshots for inspection.
+the pages are saved under _build/screenshots for inspection, at a phone's width (390 px)
+and a desktop's (1280 px) for every page.
+
+At both widths a page must not scroll sideways, source code must wrap in its column
+(outputs, preformatted tables, may scroll in their own box), and the visible sidebar
+toggle must open and close the table of contents.
 """
 import functools
 import http.server
 import threading
 
+import playwright.sync_api
 import pytest
 
 from conftest import ROOT, VISIBLE_PANE, Visit, toc_files
 
 SCREENSHOTS = ROOT / "_build" / "screenshots"
 EQUATION_PAGES = ["book/formulation", "book/pr_controller", "book/tuning"]
+WIDTHS = {"phone": 390, "desktop": 1280}
 
 
 @pytest.fixture(scope="module")
@@ -80,7 +87,7 @@ def test_static_sigma_sliders_change_the_figure(server, browser):
     try:
         page.wait_for_selector(".widget-image", timeout=20000)
         before = page.evaluate(VISIBLE_PANE)
-        nu_slider = page.locator(".widget-hslider").filter(has_text="nu").first
+        nu_slider = page.locator(".widget-hslider").filter(has_text="natural frequency").first
         nu_slider.locator(".noUi-handle").focus()
         page.keyboard.press("ArrowRight")
         page.wait_for_function(f"({VISIBLE_PANE})().images[0] !== {before['images'][0]!r}", timeout=5000)
@@ -97,3 +104,165 @@ def test_static_sigma_sliders_change_the_figure(server, browser):
     assert any(f"sigma* = {expected.sigma:.3f}" in line for line in after["lines"])
     assert not any(f"sigma* = {expected.sigma:.3f}" in line for line in before["lines"])
     assert visit.errors == [] and visit.failed == [] and visit.outside == []
+
+
+# What makes a page wider than the window, and source code blocks that do not fit their column.
+LAYOUT = """() => {
+  const width = document.documentElement.clientWidth;
+  const scrolls = el => { for (let e = el.parentElement; e; e = e.parentElement) {
+      const o = getComputedStyle(e).overflowX; if (o === "auto" || o === "scroll") return true; } return false; };
+  const describe = el => el.tagName.toLowerCase() + (el.id ? "#" + el.id : "") +
+      (el.className && typeof el.className === "string" ? "." + el.className.trim().split(/\\s+/).join(".") : "");
+  const wide = Array.from(document.body.querySelectorAll("*")).filter(el => {
+      const r = el.getBoundingClientRect();
+      return r.width > 0 && r.right > width + 1 && !scrolls(el);
+  }).map(describe);
+  const code = Array.from(document.querySelectorAll("div.highlight pre")).filter(pre =>
+      pre.offsetParent !== null && !pre.closest(".cell_output") && pre.scrollWidth > pre.clientWidth + 1
+  ).map(pre => pre.innerText.split("\\n").reduce((a, b) => a.length >= b.length ? a : b));
+  // Figures a reader (or a screen reader) meets: the visible ones, in figures and cell outputs.
+  const alts = Array.from(document.querySelectorAll(".bd-article figure img, .bd-article .cell_output img"))
+      .filter(i => i.offsetParent !== null).map(i => i.alt || "");
+  return {page: document.documentElement.scrollWidth, width, wide: wide.slice(0, 10), code, alts};
+}"""
+
+
+def describes(alt):
+    """Alt text that says something: words, not a file name."""
+    return len(alt.split()) >= 3 and not alt.rstrip().endswith((".png", ".svg", ".jpg")) and "_images/" not in alt
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+@pytest.mark.parametrize("name", toc_files() + ["genindex", "py-modindex", "search"])
+def test_page_fits_the_width_and_code_wraps(server, browser, name, width):
+    visit = Visit(browser, f"{server}/{name}.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        page.wait_for_timeout(300)
+        layout = page.evaluate(LAYOUT)
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / f"{name.replace('/', '_')}-{width}px.png"), full_page=True)
+    finally:
+        page.close()
+    assert layout["page"] <= layout["width"], layout["wide"]
+    assert layout["code"] == []
+    assert [alt for alt in layout["alts"] if not describes(alt)] == []
+
+
+SIDEBAR_LINK = "#pst-primary-sidebar-modal a.reference.internal, #pst-primary-sidebar a.reference.internal"
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+def test_the_visible_sidebar_toggle_opens_and_closes_the_navigation(server, browser, width):
+    expect = playwright.sync_api.expect
+    visit = Visit(browser, f"{server}/book/tuning.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        toggles = page.locator(".primary-toggle").filter(visible=True)
+        expect(toggles).to_have_count(1)
+        toggle = toggles.first
+        link = page.locator(SIDEBAR_LINK).filter(has_text="Sigma-stable regions")
+        dialog = page.locator("#pst-primary-sidebar-modal")
+        if width == WIDTHS["phone"]:
+            # Hidden at first; the toggle opens it as a dialog; Escape closes it, and so
+            # does a tap beside it.
+            expect(link).to_be_hidden()
+            toggle.click()
+            expect(link).to_be_visible()
+            assert dialog.evaluate("d => d.open")
+            page.keyboard.press("Escape")
+            expect(link).to_be_hidden()
+            assert not dialog.evaluate("d => d.open")
+            toggle.click()
+            expect(link).to_be_visible()
+            page.mouse.click(width - 5, 450)
+            expect(link).to_be_hidden()
+        else:
+            # Shown at first; the toggle hides it (no dialog) and shows it again.
+            expect(link).to_be_visible()
+            toggle.click()
+            expect(link).to_be_hidden()
+            assert not dialog.evaluate("d => d.open")
+            toggle.click()
+            expect(link).to_be_visible()
+    finally:
+        page.close()
+    assert visit.errors == []
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+def test_one_search_box_is_visible(server, browser, width):
+    visit = Visit(browser, f"{server}/book/tuning.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        boxes = page.locator(".search-button, .search-button-field, form.bd-search").filter(visible=True).count()
+    finally:
+        page.close()
+    assert boxes == 1
+
+
+SLIDERS = """() => Array.from(document.querySelectorAll('.widget-slider')).filter(b => b.offsetParent !== null).map(b => {
+  const r = b.querySelector('.widget-readout');
+  const track = b.querySelector('.noUi-target').getBoundingClientRect();
+  const h = b.querySelector('.noUi-handle');
+  return {label: b.querySelector('.widget-label').textContent.trim(),
+          value: (r.tagName === 'INPUT' ? r.value : r.textContent).trim(),
+          valuetext: h.getAttribute('aria-valuetext'), track: track.width, right: track.right,
+          readout_right: r.getBoundingClientRect().right};
+})"""
+
+
+@pytest.mark.book
+@pytest.mark.parametrize("width", WIDTHS.values(), ids=WIDTHS.keys())
+@pytest.mark.parametrize("name", ["book/sigma_regions", "book/dashboards"])
+def test_sliders_are_named_with_their_value_and_fit_the_screen(server, browser, name, width):
+    visit = Visit(browser, f"{server}/{name}.html")
+    page = visit.page
+    try:
+        page.set_viewport_size({"width": width, "height": 900})
+        page.wait_for_selector(".widget-slider .noUi-handle", timeout=20000)
+        page.wait_for_timeout(500)
+        sliders = page.evaluate(SLIDERS)
+        handles = page.locator(".widget-slider .noUi-handle").filter(visible=True)
+        for i, slider in enumerate(sliders):
+            # The name a screen reader announces, as the browser computes it.
+            playwright.sync_api.expect(handles.nth(i)).to_have_accessible_name(f"{slider['label']}: {slider['value']}")
+        # A move is announced with the new value.
+        handles.first.focus()
+        page.keyboard.press("ArrowRight")
+        page.wait_for_timeout(500)
+        moved = page.evaluate(SLIDERS)[0]
+        playwright.sync_api.expect(handles.first).to_have_accessible_name(f"{moved['label']}: {moved['value']}")
+        nulls = page.evaluate("document.querySelectorAll('[title=\"null\"]').length")
+        widget_alts = page.evaluate("Array.from(document.querySelectorAll('.widget-image'))"
+                                    ".filter(i => i.offsetParent !== null).map(i => i.alt)")
+    finally:
+        page.close()
+    assert sliders and all(s["valuetext"] == s["value"] for s in sliders)
+    assert moved["value"] != sliders[0]["value"]
+    # Greek letters and their meaning, not "nu [rad/s]".
+    assert {s["label"].split()[0] for s in sliders} >= {"ν", "δ", "κ"}
+    assert all(s["track"] >= 100 for s in sliders), [(s["label"], s["track"]) for s in sliders]
+    assert all(s["right"] <= width and s["readout_right"] <= width for s in sliders)
+    assert nulls == 0
+    assert widget_alts and all(describes(alt) for alt in widget_alts)
+
+
+@pytest.mark.book
+def test_search_snippets_show_no_raw_tex(server, browser):
+    visit = Visit(browser, f"{server}/search.html?q=decay+rate")
+    page = visit.page
+    try:
+        page.wait_for_selector("ul.search li p.context", timeout=20000)
+        page.wait_for_timeout(1000)
+        snippets = page.locator("ul.search li p.context").all_inner_texts()
+    finally:
+        page.close()
+    assert snippets
+    assert [s for s in snippets if "\\" in s] == []
