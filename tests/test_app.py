@@ -23,22 +23,28 @@ def free_port():
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def app():
+def start_app():
+    """`make app` in a session of its own, once it serves: (process, url)."""
     port = free_port()
     process = subprocess.Popen(["make", "--no-print-directory", "app", f"APP_PORT={port}"], cwd=ROOT,
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
     url = f"http://127.0.0.1:{port}/"
+    deadline = time.monotonic() + 120
+    while True:
+        try:
+            urllib.request.urlopen(url, timeout=5)
+            return process, url
+        except OSError:
+            if process.poll() is not None or time.monotonic() > deadline:
+                os.killpg(process.pid, signal.SIGKILL)
+                raise RuntimeError(f"make app did not serve {url}: {process.stdout.read().decode()[-3000:]}")
+            time.sleep(1)
+
+
+@pytest.fixture(scope="module")
+def app():
+    process, url = start_app()
     try:
-        deadline = time.monotonic() + 120
-        while True:
-            try:
-                urllib.request.urlopen(url, timeout=5)
-                break
-            except OSError:
-                if process.poll() is not None or time.monotonic() > deadline:
-                    raise RuntimeError(f"make app did not serve {url}: {process.stdout.read().decode()[-3000:]}")
-                time.sleep(1)
         yield url
     finally:
         os.killpg(process.pid, signal.SIGTERM)

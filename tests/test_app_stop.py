@@ -7,32 +7,18 @@ KeyboardInterrupt traceback.
 """
 import os
 import signal
-import subprocess
-import time
-import urllib.request
 
 import pytest
 
-from conftest import ROOT, Visit
-from test_app import free_port
+from conftest import Visit
+from test_app import start_app
 
 
 @pytest.mark.book
 @pytest.mark.app
 def test_ctrl_c_stops_the_app_without_tracebacks(browser):
-    port = free_port()
-    process = subprocess.Popen(["make", "--no-print-directory", "app", f"APP_PORT={port}"], cwd=ROOT,
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
-    url = f"http://127.0.0.1:{port}/"
+    process, url = start_app()
     try:
-        deadline = time.monotonic() + 120
-        while True:
-            try:
-                urllib.request.urlopen(url, timeout=5)
-                break
-            except OSError:
-                assert process.poll() is None and time.monotonic() < deadline, "make app did not serve"
-                time.sleep(1)
         visit = Visit(browser, url)
         try:
             # Both dashboards drawn: the kernel has run the tracking simulation with its workers.
