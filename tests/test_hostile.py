@@ -18,7 +18,7 @@ from hypothesis import Phase, given, settings, strategies as st
 import numpy as np
 import pytest
 
-from prr import (arm, control, decay, dde, error_dynamics, hardware, metrics, params, regions,
+from prr import (arm, control, decay, dde, error_dynamics, experiments, hardware, metrics, params, regions,
                  simulate, trajectory, tuning)
 from prr.control import PDG, PRG
 from prr.hardware import Actuator, Bench, EncoderReading, Friction
@@ -292,3 +292,34 @@ def test_figures_interrupted_leaves_no_partial_file(tmp_path):
         assert path.read_bytes().startswith(b"\x89PNG") and path.stat().st_size > 1000
     if process.returncode == 130:
         assert err.strip() == "prr figures: interrupted"
+
+
+# ------------------------------------------------------ wrong types meet a named error
+WRONG_OBJECTS = ["x", None, object(), [1, 2, 3], {"a": 1}, np.zeros((3, 3)), 1 + 1j, True, -1, 0]
+OBJECT_CALLS = {
+    "controller": lambda x: simulate.simulate(x, 0.1),
+    "plant": lambda x: simulate.simulate(PRG(), 0.1, plant=x),
+    "q0": lambda x: simulate.simulate(PRG(), 0.1, q0=x),
+    "controllers": lambda x: simulate_batch(x, 0.1),
+    "gains": lambda x: PRG(x),
+    "omega_c": lambda x: PDG(omega_c=x),
+    "delay_mode": lambda x: PRG(delay_mode=x),
+    "model": lambda x: PRG(model=x),
+    "encoder": lambda x: Bench(encoder=x),
+    "bench": lambda x: experiments.comparison(x, t_end=0.1),
+    "run": lambda x: metrics.summary(x),
+    "params": lambda x: arm.TwoLinkArm(params=x),
+    "path": lambda x: trajectory.PaperTrajectory(path=x),
+    "opt": lambda x: regions.window(x),
+}
+
+
+@pytest.mark.parametrize("name", sorted(OBJECT_CALLS))
+def test_wrong_types_raise_a_named_value_error_not_an_error_from_inside(name):
+    for x in WRONG_OBJECTS:
+        try:
+            OBJECT_CALLS[name](x)
+        except (ValueError, TypeError) as error:
+            assert name in str(error) or "must be" in str(error), (name, x, str(error))
+        except DivergenceError:
+            pass                                   # a legal but unstable setting

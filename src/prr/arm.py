@@ -102,7 +102,7 @@ class TwoLinkArm:
     _k: tuple = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
-        p = self.params
+        p = validate.instance("params", self.params, _params.ArmParameters)
         for name in ("m1", "m2", "L1", "L2", "I1", "I2"):
             validate.positive(name, getattr(p, name))
         for name in ("l1", "l2"):

@@ -141,8 +141,7 @@ class DelayLine:
     """
 
     def __init__(self, delay, sample_time, mode="linear"):
-        if mode not in ("linear", "round"):
-            raise ValueError(f"delay_mode must be 'linear' or 'round', got {mode!r}")
+        validate.choice("delay_mode", mode, ("linear", "round"))
         Ts = float(validate.positive("sample_time", sample_time))
         T = validate.nonnegative("delay", delay)
         ratio = T / Ts
@@ -397,7 +396,7 @@ class PDG(Controller):
 
     def __init__(self, gains=None, omega_c=params.PAPER_CUTOFF, discretization="tustin",
                  sample_time=params.SAMPLE_TIME, model=None, reference=None):
-        gains = tuning.paper_pd_gains() if gains is None else gains
+        gains = tuning.paper_pd_gains() if gains is None else validate.instance("gains", gains, tuning.PDGains)
         kP, batch = _joint_gains("kP", gains.kP, None)
         kD, batch = _joint_gains("kD", gains.kD, batch)
         cutoffs = list(omega_c) if isinstance(omega_c, (list, tuple, np.ndarray)) else None
@@ -490,7 +489,7 @@ class PRG(Controller):
 
     def __init__(self, gains=None, delay_mode="linear", sample_time=params.SAMPLE_TIME,
                  model=None, reference=None):
-        gains = tuning.paper_pr_gains() if gains is None else gains
+        gains = tuning.paper_pr_gains() if gains is None else validate.instance("gains", gains, tuning.PRGains)
         kP, batch = _joint_gains("kP", gains.kP, None)
         kR, batch = _joint_gains("kR", gains.kR, batch)
         T, batch = _joint_gains("T", gains.T, batch)

@@ -106,7 +106,7 @@ def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
     >>> list(runs)
     ['PD+G, wc = 300', 'PD+G, wc = 100', 'PD+G, no filter', 'PR+G']
     """
-    bench = Bench.paper() if bench is None else bench
+    bench = Bench.paper() if bench is None else validate.instance("bench", bench, Bench)
     controllers = []
     for label, kind, omega_c in settings:
         if kind == "pd":

@@ -313,6 +313,7 @@ def summary(run, limits=(4.412, 0.294), f_high=HIGH_FREQUENCY, segment=1024):
     >>> sorted(s), s["saturation"]
     (['isi', 'peak_error', 'peak_hz', 'power_above', 'saturation', 'tau_rms'], [0.0, 0.0])
     """
+    run = _check_run("run", run)
     Ts = run.t[1] - run.t[0]
     f, p = spectrum(run.tau, Ts, min(segment, run.t.size))
     values = {"isi": isi(run.t, run.e)[-1], "peak_error": np.abs(run.e).max(axis=0),

@@ -453,6 +453,9 @@ def simulate_batch(controllers, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0),
         batch = controllers
         singles = None
     else:
+        if not isinstance(controllers, (list, tuple)):
+            raise ValueError(f"controllers must be a list of prr.control.Controller or a batch "
+                             f"controller, got {type(controllers).__name__}")
         singles = list(controllers)
         if not singles or not all(isinstance(c, Controller) for c in singles):
             raise ValueError("controllers must be a non-empty list of prr.control.Controller")

@@ -171,6 +171,7 @@ class PaperTrajectory:
     """
 
     def __init__(self, path=PAPER_PATH, arm=None, transfer="joint", elbow=+1):
+        validate.instance("path", path, CartesianPath)
         if transfer not in ("joint", "line"):
             raise ValueError(f"transfer must be 'joint' or 'line', got {transfer!r}")
         if elbow not in (1, -1):

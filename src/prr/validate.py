@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-__all__ = ["finite", "real", "positive", "nonnegative", "check", "integer", "flag", "choice",
+__all__ = ["finite", "real", "positive", "nonnegative", "check", "instance", "integer", "flag", "choice",
            "limit", "joint_array", "joint_pair", "broadcast_joints", "show"]
 
 
@@ -78,6 +78,40 @@ def _items(value):
             yield from _items(v)
         else:
             yield v
+
+
+def instance(name, value, kind):
+    """`value` if it is an instance of `kind`, else ValueError naming what was expected.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the error message.
+    value : object
+        The value to check.
+    kind : type or tuple of type
+        The accepted class(es).
+
+    Returns
+    -------
+    object
+        `value`.
+
+    Raises
+    ------
+    ValueError
+        If `value` is not an instance of `kind`.
+
+    Examples
+    --------
+    >>> instance("n", 3, int)
+    3
+    """
+    if not isinstance(value, kind):
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        wanted = " or ".join(f"{k.__module__}.{k.__qualname__}".replace("builtins.", "") for k in kinds)
+        raise ValueError(f"{name} must be a {wanted}, got {type(value).__name__} {value!r}"[:300])
+    return value
 
 
 def integer(name, value, low=None, high=None):
@@ -164,7 +198,8 @@ def choice(name, value, options):
     ValueError
         If `value` is not one of `options`.
     """
-    if isinstance(value, (bool, np.bool_)) or value not in options:
+    scalar = isinstance(value, (str, int, float, np.integer, np.floating)) or value is None
+    if not scalar or isinstance(value, (bool, np.bool_)) or value not in options:
         raise ValueError(f"{name} must be one of {', '.join(map(repr, options))}, got {value!r}"[:300])
     return value
 
