@@ -571,3 +571,16 @@ def test_ultimate_bound_of_the_bench():
     Ld = bounds.peak_to_peak_gain(g.kP[0], g.kR[0], g.T[0], g.damping[0])
     assert 1e3 * L0 * w_bar == pytest.approx(194, abs=1) and 1e3 * Ld * w_bar == pytest.approx(28.4, abs=0.2)
     assert L0 / Ld == pytest.approx(6.8, abs=0.1)
+
+
+def test_simulated_pd_plateau_ratio_is_that_of_the_linear_theory(bench_claims):
+    """comparison.md: the plateau of the simulated PD+G torque spectra falls from omega_c = 300
+    to 100 by the factor ((kP + 300 kD)/(kP + 100 kD))^2 of the linear loop, within 10 % on
+    joint 1; on joint 2 by less, where saturation clips the nominal PD+G's torque."""
+    PD300, PD100 = experiments.SETTINGS[0][0], experiments.SETTINGS[1][0]
+    simulated = bench_claims.plateau[PD300] / bench_claims.plateau[PD100]
+    theory = [(frequency.plateau(Loop.pd(j, 300.0)) / frequency.plateau(Loop.pd(j, 100.0))) ** 2
+              for j in range(2)]
+    assert simulated[0] == pytest.approx(theory[0], rel=0.10)
+    # joint 2: the nominal PD+G saturates the small motor, which clips its torque noise
+    assert simulated[1] < theory[1] and bench_claims.summaries[PD300]["saturation"][1] > 0.01
