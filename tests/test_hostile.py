@@ -213,19 +213,35 @@ def test_a_different_seed_gives_different_noise_and_the_same_seed_the_same():
 
 
 # ------------------------------------------------------------------------------ workers
-def test_workers_run_from_a_script_without_a_main_guard(tmp_path):
-    script = tmp_path / "unguarded.py"
-    script.write_text(textwrap.dedent("""
-        import numpy as np
-        from prr.control import PDG, PRG
-        from prr.simulate import simulate, simulate_batch
-        runs = simulate_batch([PDG(), PRG(), PDG(omega_c=100.0)], t_end=0.5, workers=2)
-        alone = simulate(PRG(), t_end=0.5)
-        print("same" if np.array_equal(runs[1].q, alone.q) else "different")
-    """))
+SCRIPT = """
+import numpy as np
+from prr.control import PDG, PRG
+from prr.simulate import simulate, simulate_batch
+
+def main():
+    runs = simulate_batch([PDG(), PRG(), PDG(omega_c=100.0)], t_end=0.5, workers=2)
+    alone = simulate(PRG(), t_end=0.5)
+    print("same" if np.array_equal(runs[1].q, alone.q) else "different")
+"""
+
+
+def test_workers_from_a_guarded_script_give_the_single_runs(tmp_path):
+    script = tmp_path / "guarded.py"
+    script.write_text(SCRIPT + "\nif __name__ == '__main__':\n    main()\n")
     out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "same" and "Traceback" not in out.stderr
+
+
+def test_workers_from_an_unguarded_script_are_refused_before_starting(tmp_path):
+    script = tmp_path / "unguarded.py"
+    script.write_text(SCRIPT + "\nmain()\n")
+    start = time.perf_counter()
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert time.perf_counter() - start < 60
+    assert out.returncode == 1 and "BrokenProcessPool" not in out.stderr
+    assert out.stderr.strip().splitlines()[-1].startswith("RuntimeError: workers > 1 from the top level of unguarded.py")
+    assert 'if __name__ == "__main__":' in out.stderr
 
 
 def test_one_bounded_pool_per_process():
