@@ -258,26 +258,9 @@ class SigmaExplorer:
                         ])
                         bar.update(1)
 
-        style = {"description_width": "initial"}
-        self.sliders = {
-            k: w.SelectionSlider(options=[(f"{v:g}", i) for i, v in enumerate(self.values[k])],
-                                 index=self.values[k].index(float(start[k])),
-                                 description=LABELS[k], tooltip=LABELS[k], style=style, continuous_update=False)
-            for k in start
-        }
-        index = {k: self.sliders[k].index for k in start}
-        nus, deltas, kappas = (self.values[k] for k in ("nu", "delta", "kappa"))
-        inner = {(nu, delta): w.Stack([self.panes[nu, delta, kappa] for kappa in kappas],
-                                      selected_index=index["kappa"])
-                 for nu in nus for delta in deltas}
-        middle = {nu: w.Stack([inner[nu, delta] for delta in deltas], selected_index=index["delta"])
-                  for nu in nus}
-        self.stack = w.Stack([middle[nu] for nu in nus], selected_index=index["nu"])
-        self.links = [w.jslink((self.sliders["nu"], "index"), (self.stack, "selected_index"))]
-        self.links += [w.jslink((self.sliders["delta"], "index"), (m, "selected_index"))
-                       for m in middle.values()]
-        self.links += [w.jslink((self.sliders["kappa"], "index"), (i, "selected_index"))
-                       for i in inner.values()]
+        self.sliders = _selection_sliders(self.values, start, ("nu", "delta", "kappa"))
+        self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders,
+                                                ("nu", "delta", "kappa"))
         self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
 
     def _ipython_display_(self):
@@ -309,6 +292,33 @@ def sigma_explorer(joint=0, **kwargs):
     sigma_dashboard : the same picture, recomputed by a kernel.
     """
     return SigmaExplorer(joint, **kwargs)
+
+
+def _selection_sliders(values, start, keys):
+    """One SelectionSlider per key over `values[key]`, at `start[key]`, labelled by LABELS."""
+    style = {"description_width": "initial"}
+    return {k: w.SelectionSlider(options=[(f"{v:g}", i) for i, v in enumerate(values[k])],
+                                 index=values[k].index(float(start[k])), description=LABELS[k],
+                                 tooltip=LABELS[k], style=style, continuous_update=False)
+            for k in keys}
+
+
+def _linked_stacks(panes, values, sliders, keys, prefix=()):
+    """Nested Stacks over the values of `keys` (outermost first) around ``panes[values]``,
+    each level's selected pane linked in the browser to its slider (``jslink``), so the
+    sliders work in a static page. Returns the outer Stack and the links."""
+    key, links = keys[0], []
+    if len(keys) == 1:
+        children = [panes[prefix + (v,)] for v in values[key]]
+    else:
+        children = []
+        for v in values[key]:
+            child, inner = _linked_stacks(panes, values, sliders, keys[1:], prefix + (v,))
+            children.append(child)
+            links += inner
+    stack = w.Stack(children, selected_index=sliders[key].index)
+    links.append(w.jslink((sliders[key], "index"), (stack, "selected_index")))
+    return stack, links
 
 
 def _compact_png(png):
@@ -578,27 +588,9 @@ class FrequencyExplorer:
                     w.Image(value=_compact_png(buffer.getvalue()), format="png"),
                 ])
                 bar.update(1)
-        style = {"description_width": "initial"}
-        labels = {"omega_c": "omega_c [rad/s]", "nu": "nu [rad/s]", "delta": "delta", "kappa": "kappa [1/s^2]"}
-        self.sliders = {
-            k: w.SelectionSlider(options=[(f"{v:g}", i) for i, v in enumerate(self.values[k])],
-                                 index=self.values[k].index(float(start[k])),
-                                 description=labels[k], style=style, continuous_update=False)
-            for k in self.KEYS}
-        self.links = []
-        self.stack = self._nest((), 0)
+        self.sliders = _selection_sliders(self.values, start, self.KEYS)
+        self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders, self.KEYS)
         self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
-
-    def _nest(self, prefix, level):
-        """A Stack over the values of KEYS[level], each holding the deeper stacks."""
-        key = self.KEYS[level]
-        if level == len(self.KEYS) - 1:
-            children = [self.panes[prefix + (v,)] for v in self.values[key]]
-        else:
-            children = [self._nest(prefix + (v,), level + 1) for v in self.values[key]]
-        stack = w.Stack(children, selected_index=self.sliders[key].index)
-        self.links.append(w.jslink((self.sliders[key], "index"), (stack, "selected_index")))
-        return stack
 
     def _ipython_display_(self):
         display(self.widget)
