@@ -117,11 +117,8 @@ LAYOUT = """() => {
       const r = el.getBoundingClientRect();
       return r.width > 0 && r.right > width + 1 && !scrolls(el);
   }).map(describe);
-  // A block a reader sees: laid out, outside cell outputs, its text rendered (a solution's
-  // code inside a dropdown that is still collapsing has no rendered text).
   const code = Array.from(document.querySelectorAll("div.highlight pre")).filter(pre =>
-      pre.offsetParent !== null && !pre.closest(".cell_output") && pre.innerText.trim() !== "" &&
-      pre.scrollWidth > pre.clientWidth + 1
+      pre.offsetParent !== null && !pre.closest(".cell_output") && pre.scrollWidth > pre.clientWidth + 1
   ).map(pre => pre.innerText.split("\\n").reduce((a, b) => a.length >= b.length ? a : b));
   // Figures a reader (or a screen reader) meets: the visible ones, in figures and cell outputs.
   const alts = Array.from(document.querySelectorAll(".bd-article figure img, .bd-article .cell_output img"))

@@ -584,7 +584,11 @@ class FrequencyExplorer:
                     w.HTML(f"PD+G: k<sub>P</sub> = {pd.kP:.0f}, k<sub>D</sub> = {pd.kD:.0f}, "
                            f"plateau {frequency.plateau(pd):.0f}; PR+G: k<sub>P</sub> = {pr.kP:.0f}, "
                            f"k<sub>R</sub> = {pr.kR:.0f}, T = {1e3 * pr.T:.1f} ms; "
-                           f"noise-gain ratio {ratio:.1f}"),
+                           f"noise-gain ratio {ratio:.1f}"
+                           # reader.js makes this hidden description the image's alt text
+                           f"<span class='prr-figure-alt' hidden>Noise-to-torque gain of PD+G "
+                           f"(omega_c = {wc:g}) and PR+G against frequency, joint {joint + 1}, for "
+                           f"nu = {nu:g}, delta = {de:g}, kappa = {ka:g}</span>"),
                     w.Image(value=_compact_png(buffer.getvalue()), format="png"),
                 ])
                 bar.update(1)
