@@ -81,9 +81,9 @@ def test_pd_with_wc_100_has_a_smaller_isi_than_pr_on_both_joints(bench_claims):
     assert np.all(np.array(s[PD100]["isi"]) < s[PR]["isi"])
 
 
-def test_nominal_pd_has_a_smaller_isi_than_pr_on_joint_1_and_a_larger_on_joint_2(bench_claims):
+def test_nominal_pd_ties_pr_on_joint_1_and_has_a_larger_isi_on_joint_2(bench_claims):
     s = bench_claims.summaries
-    assert s[PD300]["isi"][0] < s[PR]["isi"][0] and s[PD300]["isi"][1] > s[PR]["isi"][1]
+    assert abs(s[PD300]["isi"][0] / s[PR]["isi"][0] - 1) < 0.1 and s[PD300]["isi"][1] > s[PR]["isi"][1]
 
 
 def test_pr_torque_power_above_10hz_is_10x_below_every_pd_setting(bench_claims):

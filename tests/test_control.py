@@ -109,19 +109,37 @@ def test_prg_torque_is_eq_38():
 
 
 @pytest.mark.parametrize("omega_c", [300.0, None])
-def test_pdg_torque_is_eq_36(omega_c):
+@pytest.mark.parametrize("derivative", ["error", "q"])
+def test_pdg_torque_is_eq_36(omega_c, derivative):
     gains = tuning.paper_pd_gains()
-    pd = PDG(omega_c=omega_c, reference=REF)
+    pd = PDG(omega_c=omega_c, reference=REF, derivative=derivative)
     t, q = sequence()
     qs, dqs, ddqs = REF.joint(t)
     alpha, beta = dirty_derivative_coefficients(omega_c, TS)
+    x = qs - q if derivative == "error" else q          # the filtered signal
     v = np.zeros(2)
     for k in range(len(t)):
         tau = pd.update(t[k], q[k])
         if k:
-            v = alpha * v + beta * (q[k] - q[k - 1])
-        u = ddqs[k] + gains.kP * (qs[k] - q[k]) + gains.kD * (dqs[k] - v)
+            v = alpha * v + beta * (x[k] - x[k - 1])
+        de = v if derivative == "error" else dqs[k] - v
+        u = ddqs[k] + gains.kP * (qs[k] - q[k]) + gains.kD * de
         assert np.allclose(tau, ARM.M(q[k]) @ u + ARM.G(q[k]), rtol=1e-12, atol=1e-12)
+
+
+def test_pdg_derivative_of_the_error_is_the_papers_and_halves_the_ideal_rms_error_of_joint_1():
+    """After (28) the paper differentiates e; filtering q and adding the exact dq* instead
+    leaves the filter's lag on dq* (not on the error alone) and tracks worse."""
+    from prr.simulate import simulate
+    runs = {d: simulate(PDG(derivative=d), 25.0) for d in ("error", "q")}
+    rms = {d: np.sqrt(np.mean(r.e ** 2, axis=0)) for d, r in runs.items()}
+    assert PDG().derivative == "error"
+    assert rms["q"][0] > 2 * rms["error"][0] and rms["q"][1] > rms["error"][1]
+
+
+def test_pdg_refuses_an_unknown_derivative():
+    with pytest.raises(ValueError, match="derivative"):
+        PDG(derivative="velocity")
 
 
 @pytest.mark.parametrize("make", [PRG, PDG])

@@ -31,8 +31,34 @@ def test_circle_has_the_papers_centre_and_radius_and_is_traced_once():
     p, _, _ = REF.cartesian(t)
     assert np.allclose(np.hypot(p[:, 0] - 0.21, p[:, 1]), 0.13, atol=1e-12)
     angle = np.unwrap(np.arctan2(p[:, 1], p[:, 0] - 0.21))
-    assert angle[-1] - angle[0] == pytest.approx(2 * np.pi)
-    assert np.all(np.diff(angle) >= 0)
+    assert angle[-1] - angle[0] == pytest.approx(-2 * np.pi)     # clockwise, as printed
+    assert np.all(np.diff(angle) <= 0)
+
+
+def test_clockwise_circle_is_the_printed_curve_a_quarter_turn_later():
+    """x* = 0.21 + 0.13 sin(phi'), y* = 0.13 cos(phi') with phi' = phi + pi/2 is the
+    default circle x* = 0.21 + 0.13 cos(phi), y* = -0.13 sin(phi)."""
+    t = np.linspace(4, 20, 801)
+    p, _, _ = REF.cartesian(t)
+    phi = -np.unwrap(np.arctan2(p[:, 1], p[:, 0] - 0.21))
+    shifted = phi + np.pi / 2
+    assert np.allclose(p[:, 0], 0.21 + 0.13 * np.sin(shifted), atol=1e-12)
+    assert np.allclose(p[:, 1], 0.13 * np.cos(shifted), atol=1e-12)
+
+
+def test_counter_clockwise_circle_is_the_mirror_image():
+    from dataclasses import replace
+    ccw = PaperTrajectory(path=replace(PAPER_PATH, direction="counter-clockwise"))
+    t = np.linspace(0, 25, 2501)
+    p, _, _ = REF.cartesian(t)
+    pc, _, _ = ccw.cartesian(t)
+    assert np.array_equal(pc[(t < 4) | (t > 20)], p[(t < 4) | (t > 20)])    # the moves are alike
+    t = np.linspace(4, 20, 801)
+    p, _, _ = REF.cartesian(t)
+    pc, _, _ = ccw.cartesian(t)
+    assert np.allclose(pc[:, 0], p[:, 0], atol=1e-12) and np.allclose(pc[:, 1], -p[:, 1], atol=1e-12)
+    with pytest.raises(ValueError, match="direction"):
+        replace(PAPER_PATH, direction="left")
 
 
 def test_line_transfer_is_a_straight_segment():

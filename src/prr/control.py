@@ -7,10 +7,13 @@ Both controllers compute, once per sample, the torque
 with the model M, G of the *controller* (a `prr.arm.TwoLinkArm` that may differ from the
 plant), and
 
-    PD+G (36):  u = ddq* + kP e + kD (dq* - dq_hat),   dq_hat = G_f(s) q,
+    PD+G (36):  u = ddq* + kP e + kD de_hat,   de_hat = G_f(s) e  (after (28)),
     PR+G (38):  u = ddq* + kP e - kR e(t - T),         e = q* - q  (7)
 
-where G_f(s) = omega_c s / (s + omega_c) is the dirty derivative of Section V. The
+where G_f(s) = omega_c s / (s + omega_c) is the dirty derivative of Section V: the paper
+estimates the derivative of the error e by differentiation and the filter (after (28)).
+``derivative="q"`` filters the measured q instead and uses the exact dq*,
+u = ddq* + kP e + kD (dq* - G_f(s) q), which is what a velocity observer would do. The
 controllers keep only what a real one keeps: the filter state of the dirty derivative,
 or one delay line of past errors per joint, and a reference table. They take a
 measured q and the time in and return the torque: ``tau = controller.update(t, q)``.
@@ -18,8 +21,8 @@ measured q and the time in and return the torque: ``tau = controller.update(t, q
 Discretization, at the controller's sample time Ts:
 
 * the dirty derivative by Tustin's rule (default) or backward Euler,
-  dq_hat[k] = alpha dq_hat[k-1] + beta (q[k] - q[k-1]); without a filter
-  (``omega_c=None``) the backward difference (q[k] - q[k-1]) / Ts;
+  x_hat[k] = alpha x_hat[k-1] + beta (x[k] - x[k-1]) with x = e or q; without a filter
+  (``omega_c=None``) the backward difference (x[k] - x[k-1]) / Ts;
 * the delay e(t - T) with T = (n + a) Ts, n whole and 0 <= a < 1: by default linear
   interpolation between the stored samples, (1 - a) e[k-n] + a e[k-n-1], which keeps
   the paper's T1 = 26.07 Ts and T2 = 28.53 Ts (error O(Ts^2) for a smooth e);
@@ -46,7 +49,7 @@ from .arm import TwoLinkArm, inverse_dynamics, kernel_math
 from .trajectory import PaperTrajectory
 
 __all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients",
-           "MAX_DELAY_SAMPLES"]
+           "MAX_DELAY_SAMPLES", "DERIVATIVES"]
 
 
 
@@ -354,8 +357,12 @@ def _split(v, batch):
     return v[0].copy(), v[1].copy()
 
 
+DERIVATIVES = ("error", "q")
+"""What PD+G differentiates: the error e (the paper's, after (28)) or the measured q."""
+
+
 class PDG(Controller):
-    """PD+G (29)/(36) with a dirty derivative of the measured q.
+    """PD+G (29)/(36) with a dirty derivative of the error e (or of the measured q).
 
     Parameters
     ----------
@@ -368,6 +375,9 @@ class PDG(Controller):
         run of a batch.
     discretization : {"tustin", "backward"}
         How the filter is discretized at the sample time (default Tustin).
+    derivative : {"error", "q"}
+        What is differentiated: the error e = q* - q (the paper's, the default), or the
+        measured q, with the exact dq* in its place (see the module notes).
     sample_time, model, reference
         See `Controller`.
 
@@ -375,8 +385,8 @@ class PDG(Controller):
     ------
     ValueError
         If a gain is negative, not finite or not of shape (2,) or (2, N), if batch
-        sizes of gains, cut-offs and models differ, or as `Controller` and
-        `dirty_derivative_coefficients` raise.
+        sizes of gains, cut-offs and models differ, if `derivative` is unknown, or as
+        `Controller` and `dirty_derivative_coefficients` raise.
 
     See Also
     --------
@@ -395,7 +405,7 @@ class PDG(Controller):
     name = "PD+G"
 
     def __init__(self, gains=None, omega_c=params.PAPER_CUTOFF, discretization="tustin",
-                 sample_time=params.SAMPLE_TIME, model=None, reference=None):
+                 sample_time=params.SAMPLE_TIME, model=None, reference=None, derivative="error"):
         gains = tuning.paper_pd_gains() if gains is None else validate.instance("gains", gains, tuning.PDGains)
         kP, batch = _joint_gains("kP", gains.kP, None)
         kD, batch = _joint_gains("kD", gains.kD, batch)
@@ -406,6 +416,7 @@ class PDG(Controller):
             batch = _batch_size(batch, len(model), "model")
         super().__init__(sample_time, model, reference, batch)
         self.gains, self.omega_c, self.discretization = gains, omega_c, discretization
+        self.derivative = validate.choice("derivative", derivative, DERIVATIVES)
         self._kP, self._kD = _split(kP, self.batch), _split(kD, self.batch)
         if cutoffs is None:
             alpha, beta = dirty_derivative_coefficients(omega_c, self.sample_time, discretization)
@@ -420,37 +431,44 @@ class PDG(Controller):
 
     def reset(self):
         self._prev = None
-        self.dq_hat = (0.0, 0.0)
+        self.dx_hat = (0.0, 0.0)
 
     def update(self, t, q):
         q1, q2 = q
-        if self._prev is None:
-            self._prev = (q1, q2)
-        p1, p2 = self._prev
-        v1, v2 = self.dq_hat
-        alpha, beta = self._alpha, self._beta
-        v1 = alpha * v1 + beta * (q1 - p1)
-        v2 = alpha * v2 + beta * (q2 - p2)
-        self._prev, self.dq_hat = (q1, q2), (v1, v2)
         r1, r2, dr1, dr2, ddr1, ddr2 = self.reference.at(t)
+        e1, e2 = r1 - q1, r2 - q2
+        # The filtered signal x: the error (de_hat estimates de) or q (dq_hat, beside dq*).
+        x1, x2 = (e1, e2) if self.derivative == "error" else (q1, q2)
+        if self._prev is None:
+            self._prev = (x1, x2)
+        p1, p2 = self._prev
+        v1, v2 = self.dx_hat
+        alpha, beta = self._alpha, self._beta
+        v1 = alpha * v1 + beta * (x1 - p1)
+        v2 = alpha * v2 + beta * (x2 - p2)
+        self._prev, self.dx_hat = (x1, x2), (v1, v2)
+        if self.derivative == "q":
+            v1, v2 = dr1 - v1, dr2 - v2        # the estimated de = dq* - dq_hat
         (kP1, kP2), (kD1, kD2) = self._kP, self._kD
-        u1 = ddr1 + kP1 * (r1 - q1) + kD1 * (dr1 - v1)
-        u2 = ddr2 + kP2 * (r2 - q2) + kD2 * (dr2 - v2)
+        u1 = ddr1 + kP1 * e1 + kD1 * v1
+        u2 = ddr2 + kP2 * e2 + kD2 * v2
         return self._torque(q1, q2, u1, u2)
 
     def settings(self):
         return super().settings() | {
             "kP": np.asarray(self.gains.kP).tolist(), "kD": np.asarray(self.gains.kD).tolist(),
-            "omega_c": self.omega_c, "discretization": self.discretization}
+            "omega_c": self.omega_c, "discretization": self.discretization,
+            "derivative": self.derivative}
 
     @classmethod
     def _stack(cls, cs):
         gains = tuning.PDGains(np.stack([np.asarray(c.gains.kP, float) for c in cs], 1),
                                np.stack([np.asarray(c.gains.kD, float) for c in cs], 1))
-        if len({c.discretization for c in cs}) > 1:
-            raise ValueError("controllers must share one discretization")
+        for name in ("discretization", "derivative"):
+            if len({getattr(c, name) for c in cs}) > 1:
+                raise ValueError(f"controllers must share one {name}")
         return cls(gains, [c.omega_c for c in cs], cs[0].discretization, cs[0].sample_time,
-                   [c.model for c in cs], cs[0].reference)
+                   [c.model for c in cs], cs[0].reference, cs[0].derivative)
 
 
 class PRG(Controller):

@@ -11,8 +11,11 @@ Two readings of the paper are resolved here, on purpose:
 
 * The circle phase. The paper prints x* = 0.21 + 0.13 sin(phi), y* = 0.13 cos(phi) with
   phi(4) = 0, which starts at (0.21, 0.13), not at B where the previous segment ends:
-  the reference would jump by 0.18 m. We use x* = 0.21 + 0.13 cos(phi),
-  y* = 0.13 sin(phi), which starts and ends at B (traced counter-clockwise).
+  the reference would jump by 0.18 m, and it runs clockwise. We shift the printed curve
+  by a quarter turn: x* = 0.21 + 0.13 cos(phi), y* = -0.13 sin(phi) starts and ends at B
+  and keeps the paper's clockwise direction (the default, ``direction="clockwise"``).
+  The other continuous reading, y* = +0.13 sin(phi), runs counter-clockwise
+  (``direction="counter-clockwise"``); some PD+G versus PR+G rankings depend on it.
 * The stretched arm. A = (0, -0.38) lies on the outer rim of the workspace,
   L1 + L2 = 0.38 m, where the Jacobian is singular (det J = L1 L2 sin q2 = 0). A path that
   leaves the rim along a straight Cartesian line has q2* ~ u^(3/2) for the quintic
@@ -42,8 +45,12 @@ from . import validate
 from .arm import ARRAY, SCALAR, TwoLinkArm
 
 __all__ = ["MAX_TABLE_ROWS", "CartesianPath", "PAPER_PATH", "PAPER_DURATION",
-           "PaperTrajectory", "SampledReference", "Rest", "quintic", "printed_circle_jump"]
+           "PaperTrajectory", "SampledReference", "Rest", "quintic", "printed_circle_jump",
+           "DIRECTIONS"]
 
+
+DIRECTIONS = {"clockwise": -1, "counter-clockwise": 1}
+"""The two directions of the circle and their sense of rotation."""
 
 MAX_TABLE_ROWS = 2_000_000
 """Most rows a `SampledReference` tabulates (about 0.5 GB as Python floats)."""
@@ -69,12 +76,16 @@ class CartesianPath:
     times : tuple of 5 float
         Start of the move A -> B, its end, the start of the circle, its end, and the end
         of the move B -> A, in s (increasing).
+    direction : {"clockwise", "counter-clockwise"}
+        The way the circle is traced; clockwise is the paper's (its printed curve runs
+        clockwise).
 
     Raises
     ------
     ValueError
         If a point is not a finite pair (x, y), the radius is not > 0, `times` are not 5
-        increasing values >= 0, or `via` does not lie on the circle (to 1e-12 m).
+        increasing values >= 0, `via` does not lie on the circle (to 1e-12 m), or
+        `direction` is not one of the two.
     """
 
     start: tuple = (0.0, -0.38)
@@ -82,8 +93,10 @@ class CartesianPath:
     centre: tuple = (0.21, 0.0)
     radius: float = 0.13
     times: tuple = (1.5, 3.0, 4.0, 20.0, 23.0)
+    direction: str = "clockwise"
 
     def __post_init__(self):
+        validate.choice("direction", self.direction, DIRECTIONS)
         for name in ("start", "via", "centre"):
             v = validate.real(name, getattr(self, name))
             if v.shape != (2,):
@@ -99,12 +112,17 @@ class CartesianPath:
 
     @property
     def phase0(self):
-        """Angle of B seen from the centre: the circle is centre + radius (cos, sin)(phase0 + phi)."""
+        """Angle of B seen from the centre: the circle is centre + radius (cos, sin)(phase0 + turn phi)."""
         return math.atan2(self.via[1] - self.centre[1], self.via[0] - self.centre[0])
+
+    @property
+    def turn(self):
+        """+1 for a counter-clockwise circle, -1 for a clockwise one."""
+        return DIRECTIONS[self.direction]
 
 
 PAPER_PATH = CartesianPath()
-"""The way points of Section V (with the continuous reading of the circle)."""
+"""The way points of Section V (with the continuous, clockwise reading of the circle)."""
 
 
 def quintic(u):
@@ -360,7 +378,8 @@ class PaperTrajectory:
         # The circle: phi from 0 to 2 pi on [t3, t4].
         T = t4 - t3
         s, ds, dds = quintic((t - t3) / T)
-        phi, dphi, ddphi = 2 * math.pi * s, 2 * math.pi * ds / T, 2 * math.pi * dds / (T * T)
+        w = 2 * math.pi * P.turn
+        phi, dphi, ddphi = w * s, w * ds / T, w * dds / (T * T)
         c, sn = m.cos(P.phase0 + phi), m.sin(P.phase0 + phi)
         R = P.radius
         return self._inverse(P.centre[0] + R * c, P.centre[1] + R * sn,
