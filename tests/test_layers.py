@@ -20,7 +20,7 @@ LAYERS = [
     ("analysis", {"regions", "decay", "crossing"}),
     ("robot", {"arm", "arm_checks", "trajectory", "bounds"}),
     ("control", {"control", "frequency"}),
-    ("simulation", {"simulate", "hardware", "metrics"}),
+    ("simulation", {"simulate", "kernel", "hardware", "metrics"}),
     ("experiments", {"experiments"}),
     ("presentation", {"plots", "widgets", "cli", "__main__"}),
 ]

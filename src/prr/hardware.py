@@ -28,6 +28,7 @@ Examples
 (1200, (4.412, 0.294))
 """
 from dataclasses import dataclass, replace
+import functools
 import math
 
 import numpy as np
@@ -89,6 +90,23 @@ def quantize(q, resolution):
     return np.floor(np.asarray(q, dtype=float) / r + 0.5) * r
 
 
+_CACHED_BLOCKS = 64
+"""Noise tables of up to this many blocks (262,144 readings, 4 MB) are kept."""
+
+
+def _draw(noise, rng):
+    # One Generator call per block of readings: the stream depends on the seed alone.
+    return noise * rng.standard_normal((_NOISE_BLOCK, 2))
+
+
+@functools.lru_cache(maxsize=8)
+def _noise_table(seed, noise, blocks):
+    rng = np.random.default_rng(seed)                   # as EncoderReading.reset starts it
+    table = np.concatenate([_draw(noise, rng) for _ in range(blocks)]) if blocks else np.zeros((0, 2))
+    table.setflags(write=False)
+    return table
+
+
 class EncoderReading:
     """The measurement seam of `prr.simulate`: noise, then encoder quantization.
 
@@ -138,13 +156,53 @@ class EncoderReading:
         self._rng = np.random.default_rng(self.seed)
         self._block, self._i = None, _NOISE_BLOCK
 
+
+    def noise_table(self, n):
+        """The noise the first n readings after a `reset` add, drawn as they draw it.
+
+        For a compiled loop that reads the noise from a table (`prr.kernel`): row k is
+        what the k-th call after a reset adds, bit for bit. The reading itself is left
+        as it is.
+
+        Parameters
+        ----------
+        n : int
+            Number of readings, >= 0.
+
+        Returns
+        -------
+        ndarray, shape (n, 2)
+            The noise in rad added to (q1, q2), read-only (the last few tables are kept:
+            PD+G and PR+G, or a sweep of designs, meet the same noise); zeros if `noise`
+            is 0 (then nothing is added).
+
+        Raises
+        ------
+        ValueError
+            If `n` is not an integer >= 0.
+
+        Examples
+        --------
+        >>> read = EncoderReading(None, noise=0.1, seed=3)
+        >>> table = read.noise_table(2)
+        >>> [read(0.0, 0.0, 0.0) for _ in range(2)] == [tuple(row) for row in table.tolist()]
+        True
+        """
+        n = validate.integer("n", n, low=0)
+        if not self.noise:
+            return np.zeros((n, 2))
+        blocks = -(-n // _NOISE_BLOCK)
+        if blocks <= _CACHED_BLOCKS:
+            return _noise_table(self.seed, self.noise, blocks)[:n]
+        return _noise_table.__wrapped__(self.seed, self.noise, blocks)[:n]
+
     def __call__(self, t, q1, q2):
         scalar = type(q1) is float or np.ndim(q1) == 0
         if self.noise:
             # One stream for single runs and batches alike: a vectorized batch adds the
             # same sample to every run, so run i equals its single run bit for bit.
             if self._i >= _NOISE_BLOCK:
-                self._block = (self.noise * self._rng.standard_normal((_NOISE_BLOCK, 2))).tolist()
+                self._block = _draw(self.noise, self._rng).tolist()
                 self._i = 0
             n1, n2 = self._block[self._i]
             self._i += 1

@@ -33,6 +33,7 @@ import multiprocessing
 import os
 import signal
 import sys
+import weakref
 
 import numpy as np
 
@@ -40,10 +41,10 @@ from . import params, tuning, validate
 from .arm import TwoLinkArm, accelerations, inverse_dynamics, kernel_math
 from .control import Controller
 from .dde import solve_dde
-from .trajectory import PaperTrajectory
+from .trajectory import PaperTrajectory, SampledReference
 
 __all__ = ["SimulationResult", "DivergenceError", "simulate", "simulate_batch", "simulate_dde",
-           "MAX_STEPS", "MAX_BYTES"]
+           "MAX_STEPS", "MAX_BYTES", "ENGINES"]
 
 Q_MAX = 100.0
 """Default bound on |q| in rad beyond which a run counts as diverged."""
@@ -186,8 +187,10 @@ def _plant_constants(plant, batch):
     return plants, k, D
 
 
-def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps, q_max, dq_max):
-    """The sampled loop, on floats (single) or arrays (batch): one code path."""
+def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps, q_max, dq_max,
+         engine="python"):
+    """The sampled loop, on floats (single) or arrays (batch): one code path; a single run
+    goes to the compiled kernel if `engine` asks for it and the kernel covers it."""
     batch = controller.batch
     Ts = controller.sample_time
     t_end = float(validate.positive("t_end", t_end))
@@ -208,6 +211,14 @@ def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps
     dq1, dq2 = dq0
     for obj in (controller, measure, actuate, friction):
         _reset(obj)
+    if engine != "python" and batch is None:
+        kernel = _kernel(engine, controller, plants, measure, actuate, friction, K + 1)
+        if kernel is not None:
+            data, diverged = kernel.run(controller, K + 1, substeps, plants, (q1, q2), (dq1, dq2),
+                                        measure, actuate, friction, q_max, dq_max)
+            if diverged is not None:
+                _diverged((diverged[0] + 1) * Ts, *diverged[1:], q_max, dq_max)
+            return np.arange(K + 1) * Ts, data, plants
     update = controller.update
     h = Ts / substeps
     h2, h6 = h / 2, h / 6
@@ -264,6 +275,27 @@ def _run(controller, t_end, plant, q0, dq0, measure, actuate, friction, substeps
     return t, data, plants
 
 
+ENGINES = ("auto", "python", "compiled")
+"""How `simulate` runs its loop: "auto" (compiled where `prr.kernel` covers the run, else
+the plain loop), "python" (the plain loop, the readable reference), "compiled"."""
+
+
+def _kernel(engine, controller, plant, measure, actuate, friction, samples):
+    """The `prr.kernel` module if this run goes to it, else None (the plain loop)."""
+    try:
+        from . import kernel
+    except ImportError as error:                  # numba missing: the plain loop does it
+        reason, kernel = f"numba cannot be imported ({error})", None
+    else:
+        reason = kernel.unsupported(controller, plant, measure, actuate, friction, samples)
+    if reason is None:
+        return kernel
+    if engine == "compiled":
+        raise ValueError(f"engine='compiled' cannot run this simulation: {reason}; "
+                         "use engine='auto' or 'python'")
+    return None
+
+
 def _record_bytes(batch):
     """Bytes one recorded sample takes while a run is recorded: a tuple of 10 floats
     (single run), or of 10 arrays of N (batch)."""
@@ -292,16 +324,36 @@ def _diverged(t, q1, q2, dq1, dq2, q_max, dq_max):
 
 
 def _result(t, data, plant, reference, settings):
-    """One SimulationResult from the recorded columns (n, 10)."""
+    """One SimulationResult from the recorded columns (n, 10), or (n, 12) with the end
+    effector's x, y computed by the compiled loop."""
     q, dq, qm, tau_cmd, tau = data[:, 0:2], data[:, 2:4], data[:, 4:6], data[:, 6:8], data[:, 8:10]
     q_ref = _reference(reference, t)
-    p = plant.forward_kinematics(q)
-    p_ref = plant.forward_kinematics(q_ref)
+    p = data[:, 10:12] if data.shape[1] == 12 else plant.forward_kinematics(q)
+    p_ref = _cartesian_reference(reference, plant, q_ref)
     return SimulationResult(t, q, dq, q_ref, q_ref - q, tau, tau_cmd, qm, p[:, 0], p[:, 1],
                             p_ref[:, 0], p_ref[:, 1], settings)
 
 
+_CARTESIAN = weakref.WeakKeyDictionary()
+
+
+def _cartesian_reference(reference, plant, q_ref):
+    """The plant's forward kinematics of q_ref, kept for the last reference table and arm:
+    every run on the table draws the same reference path."""
+    if not isinstance(reference, SampledReference):
+        return plant.forward_kinematics(q_ref)
+    key = (plant, len(q_ref))
+    kept = _CARTESIAN.get(reference)
+    if kept is None or kept[0] != key or not np.array_equal(kept[1], q_ref):
+        kept = _CARTESIAN[reference] = (key, q_ref.copy(), plant.forward_kinematics(q_ref))
+    return kept[2].copy()
+
+
 def _reference(reference, t):
+    n = len(t)
+    if isinstance(reference, SampledReference) and n <= len(reference.t) and np.array_equal(
+            reference.t[:n], t):
+        return reference.q[:n].copy()         # the table holds q*(t) on this grid
     if hasattr(reference, "joint"):
         return reference.joint(t)[0]
     return np.array([reference.at(ti)[:2] for ti in t])
@@ -315,7 +367,7 @@ def _settings(controller, plant, t_end, substeps, measure, actuate, friction):
 
 
 def simulate(controller, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measure=None,
-             actuate=None, friction=None, substeps=1, q_max=Q_MAX, dq_max=DQ_MAX):
+             actuate=None, friction=None, substeps=1, q_max=Q_MAX, dq_max=DQ_MAX, engine="auto"):
     """Simulate the sampled closed loop of (26) with one controller.
 
     Parameters
@@ -342,6 +394,12 @@ def simulate(controller, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measur
     q_max, dq_max : float
         Divergence bounds on |q| (rad, default `Q_MAX` = 100) and |dq| (rad/s, default
         `DQ_MAX` = 1000), > 0.
+    engine : {"auto", "python", "compiled"}
+        "python": the plain loop on floats, the readable reference. "compiled": the
+        same loop compiled by `prr.kernel` (PD+G and PR+G with the seams of
+        `prr.hardware` and a `SampledReference`; a hundred times faster, equal bit for
+        bit). "auto" (default): compiled where the kernel covers the run, else the
+        plain loop.
 
     Any of `measure`, `actuate`, `friction` with a ``reset()`` method is reset first.
 
@@ -357,13 +415,14 @@ def simulate(controller, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measur
         If `controller` is not a `prr.control.Controller` or is a batch controller,
         `t_end` is not > 0 or not a whole number of sample times, `substeps` is not an
         integer >= 1, a bound is not > 0, `plant` is not a `prr.arm.TwoLinkArm`, or
-        q0, dq0 are not of shape (2,).
+        q0, dq0 are not of shape (2,); if `engine` is unknown, or "compiled" for a run
+        `prr.kernel` does not cover (the message says why).
     DivergenceError
         If the state leaves the bounds or stops being finite.
 
     See Also
     --------
-    simulate_batch, simulate_dde, prr.hardware.Bench
+    simulate_batch, simulate_dde, prr.hardware.Bench, prr.kernel
 
     Examples
     --------
@@ -378,8 +437,9 @@ def simulate(controller, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measur
         raise ValueError(f"controller must be a prr.control.Controller, got {controller!r}")
     if controller.batch is not None:
         raise ValueError("controller is a batch controller: use simulate_batch")
+    engine = validate.choice("engine", engine, ENGINES)
     t, data, plant_ = _run(controller, t_end, plant, q0, dq0, measure, actuate, friction,
-                           substeps, q_max, dq_max)
+                           substeps, q_max, dq_max, engine)
     settings = _settings(controller, plant_, t_end, substeps, measure, actuate, friction)
     return _result(t, data, plant_, controller.reference, settings)
 

@@ -1,0 +1,356 @@
+"""A compiled twin of the sampled loop of `prr.simulate`: one PD+G or PR+G run on the
+test bench of `prr.hardware`, compiled to machine code by numba.
+
+It runs what `prr.simulate._run` runs for a single controller, restated on plain floats
+in one function numba compiles: per sample t_k, the measurement (the `EncoderReading`
+noise, pre-drawn by `EncoderReading.noise_table` with the same Generator calls, then the
+encoder quantization), the controller's update (PD+G (36) with the dirty derivative of
+e or of q by Tustin, backward Euler or no filter; PR+G (38) with its two delay lines,
+linear or round), the actuation (`Actuator`: computation delay, saturation), the
+record, and the RK4 substeps of the plant (26) with its viscous D and the `Friction`
+seam (viscous plus smoothed Coulomb), torque (11) from the controller's model. The
+reference is the controller's `prr.trajectory.SampledReference` table (or `Rest`).
+
+Anything else (another reference, a table on another grid or shorter than the run,
+`LoopDamping`, custom callables, subclasses, batch controllers) is not covered:
+`unsupported` says why, and `prr.simulate.simulate` then runs its plain loop, the
+readable reference. The tests compare the two bit for bit: the same IEEE operations in
+the same order (numba contracts no multiply-add and reorders nothing without fastmath,
+which is off), and sin, cos, tanh from the same C library as Python's math.
+
+Why numba, measured here (2 shared cores, Python 3.11, one 25 s run of `Bench.paper()`,
+25,000 samples): the plain loop takes 0.22 s (PD+G) and 0.25 s (PR+G), and it is already
+the fast way to write it in Python (a loop calling numpy per step takes seconds; the
+loop is sequential, so numpy cannot vectorize it); this kernel takes about 2 ms,
+a hundred times less, which is what makes a dashboard live and a sweep of thousands of
+runs cheap. numba compiles the Python source itself at run time, so the plain loop and
+its twin read alike, and it needs no C compiler or build step at install (Cython or a
+C extension would); it is a wheel on PyPI for the pinned numpy and Python. The price
+is the first call: compiling takes a few seconds (`benchmarks/bench_kernel.py` prints
+it), so the compiled code is kept in numba's on-disk cache (``cache=True``): in
+``__pycache__`` beside this file (ignored by git), or where the package directory is
+read-only in the user's cache directory (or ``NUMBA_CACHE_DIR``); where no directory
+is writable it compiles in memory once per process. Loading it from the cache takes a
+fraction of a second, with importing numba.
+
+Ctrl-C: compiled code does not look at signals, so a run goes in chunks of `CHUNK`
+samples (a few milliseconds each) and Python handles a pending Ctrl-C between chunks.
+
+After a compiled run the controller and the seams are as `simulate` reset them (the
+plain loop leaves them in their state after the last sample).
+
+References
+----------
+Eqs (11), (26), (36), (38) and Section V of "Proportional Retarded Control of Robot
+Manipulators".
+"""
+from collections import namedtuple
+import math
+
+import numba
+import numpy as np
+
+from .arm import TwoLinkArm
+from .control import PDG, PRG
+from .hardware import Actuator, EncoderReading, Friction
+from .trajectory import Rest, SampledReference
+
+__all__ = ["unsupported", "run", "CHUNK"]
+
+CHUNK = 100_000
+"""Samples per call of the compiled loop (about 10 ms): Ctrl-C is handled between calls."""
+
+_PD, _PR = 0, 1
+
+Setup = namedtuple("Setup", [
+    "K", "Ts", "substeps", "q_max", "dq_max",
+    # plant (26): TwoLinkArm.constants, its viscous D, its link lengths
+    "a", "b", "c", "g1", "g2", "has_D", "d1", "d2", "L_1", "L_2",
+    # the controller's model, for the torque (11)
+    "ma", "mb", "mc", "mg1", "mg2",
+    # controller: kind, kP, and kD (PD+G) or kR (PR+G)
+    "kind", "kP1", "kP2", "k1", "k2",
+    # PD+G's dirty derivative
+    "alpha", "beta", "of_q",
+    # PR+G's delay lines: e(t - T) = b e[k - n] + a e[k - n - 1], buffers of L samples
+    "n1", "a1", "b1", "L1", "n2", "a2", "b2", "L2",
+    # measurement: noise (from the table), encoder resolution (0: exact)
+    "has_noise", "resolution",
+    # actuation: computation delay, saturation
+    "delay", "saturate", "tau1", "tau2",
+    # friction seam: viscous, Coulomb, smoothing
+    "has_friction", "fd1", "fd2", "fc1", "fc2", "fv",
+])
+
+
+def _jit(function):
+    """numba's compiled version of `function`, kept in its on-disk cache when a cache
+    directory is writable (numba refuses ``cache=True`` at once when none is).
+
+    ``error_model="numpy"`` leaves out the zero-division checks of Python's model (5 %
+    of the run): no divisor here can be 0 (det M > 0 for every arm with I1, I2 > 0;
+    the encoder resolution, the friction smoothing and Ts are validated > 0)."""
+    options = {"error_model": "numpy"}
+    try:
+        return numba.njit(cache=True, **options)(function)
+    except RuntimeError:
+        return numba.njit(**options)(function)
+
+
+@_jit
+def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
+    # prr.arm.accelerations, term for term; the friction seam first, as simulate's f.
+    if s.has_friction:
+        tau1 = tau1 - (s.fd1 * dq1 + s.fc1 * math.tanh(dq1 / s.fv))
+        tau2 = tau2 - (s.fd2 * dq2 + s.fc2 * math.tanh(dq2 / s.fv))
+    b2 = s.b * math.cos(q2)
+    m11, m12, m22 = s.a + 2 * b2, s.c + b2, s.c
+    h = s.b * math.sin(q2)
+    cq1, cq2 = -h * (2 * dq1 + dq2) * dq2, h * dq1 * dq1
+    gs = s.g2 * math.sin(q1 + q2)
+    G1, G2 = s.g1 * math.sin(q1) + gs, gs
+    r1, r2 = tau1 - cq1 - G1, tau2 - cq2 - G2
+    if s.has_D:
+        r1, r2 = r1 - s.d1 * dq1, r2 - s.d2 * dq2
+    det = m11 * m22 - m12 * m12
+    return (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det
+
+
+@_jit
+def _torque(s, q1, q2, u1, u2):
+    # prr.arm.inverse_dynamics with the controller's model: M(q) u + G(q), eq (11).
+    b2 = s.mb * math.cos(q2)
+    m11, m12, m22 = s.ma + 2 * b2, s.mc + b2, s.mc
+    t1, t2 = m11 * u1 + m12 * u2, m12 * u1 + m22 * u2
+    gs = s.mg2 * math.sin(q1 + q2)
+    return t1 + (s.mg1 * math.sin(q1) + gs), t2 + gs
+
+
+@_jit
+def _loop(s, k0, k1, ref, noise, state, count, buf1, buf2, rec):
+    """Samples k0 ... k1 - 1 of the loop; returns -1, or the sample after which the
+    state left its bounds. `state` and `count` carry the loop from chunk to chunk."""
+    q1, q2, dq1, dq2, p1, p2, v1, v2, w1, w2 = state[0:10]
+    started, k, pending = count[0], count[1], count[2]
+    h = s.Ts / s.substeps
+    h2, h6 = h / 2, h / 6
+    r = s.resolution
+    for step in range(k0, k1):
+        # measure: noise, then the encoder (prr.hardware.EncoderReading)
+        m1, m2 = q1, q2
+        if s.has_noise:
+            m1, m2 = m1 + noise[step, 0], m2 + noise[step, 1]
+        if r > 0:
+            m1, m2 = np.floor(m1 / r + 0.5) * r, np.floor(m2 / r + 0.5) * r
+        # control (prr.control.PDG / PRG .update)
+        r1, r2, dr1, dr2, ddr1, ddr2 = ref[step]
+        e1, e2 = r1 - m1, r2 - m2
+        if s.kind == _PD:
+            x1, x2 = (m1, m2) if s.of_q else (e1, e2)
+            if not started:
+                p1, p2, started = x1, x2, 1
+            v1 = s.alpha * v1 + s.beta * (x1 - p1)
+            v2 = s.alpha * v2 + s.beta * (x2 - p2)
+            p1, p2 = x1, x2
+            de1, de2 = (dr1 - v1, dr2 - v2) if s.of_q else (v1, v2)
+            u1 = ddr1 + s.kP1 * e1 + s.k1 * de1
+            u2 = ddr2 + s.kP2 * e2 + s.k2 * de2
+        else:
+            if not started:
+                buf1[:] = e1
+                buf2[:] = e2
+                started = 1
+            k += 1
+            buf1[k % s.L1] = e1
+            buf2[k % s.L2] = e2
+            ed1 = s.b1 * buf1[(k - s.n1) % s.L1] + s.a1 * buf1[(k - s.n1 - 1) % s.L1]
+            ed2 = s.b2 * buf2[(k - s.n2) % s.L2] + s.a2 * buf2[(k - s.n2 - 1) % s.L2]
+            u1 = ddr1 + s.kP1 * e1 - s.k1 * ed1
+            u2 = ddr2 + s.kP2 * e2 - s.k2 * ed2
+        c1, c2 = _torque(s, m1, m2, u1, u2)
+        # actuate: computation delay, then saturation (prr.hardware.Actuator)
+        a1, a2 = c1, c2
+        if s.delay:
+            if pending:
+                a1, a2 = w1, w2
+            w1, w2, pending = c1, c2, 1
+        if s.saturate:
+            a1 = s.tau1 if a1 > s.tau1 else -s.tau1 if a1 < -s.tau1 else a1
+            a2 = s.tau2 if a2 > s.tau2 else -s.tau2 if a2 < -s.tau2 else a2
+        row = rec[step]
+        row[0], row[1], row[2], row[3], row[4] = q1, q2, dq1, dq2, m1
+        row[5], row[6], row[7], row[8], row[9] = m2, c1, c2, a1, a2
+        # The end effector, TwoLinkArm.forward_kinematics: its sines are those of the
+        # first RK4 stage below, its cosines come with them (one sincos call each).
+        q12 = q1 + q2
+        row[10] = s.L_1 * math.sin(q1) + s.L_2 * math.sin(q12)
+        row[11] = -s.L_1 * math.cos(q1) - s.L_2 * math.cos(q12)
+        if step == s.K:
+            break
+        for _ in range(s.substeps):   # classical RK4 with the torque held, as in simulate
+            fa1, fa2 = _accelerations(s, q1, q2, dq1, dq2, a1, a2)
+            y1, y2 = dq1 + h2 * fa1, dq2 + h2 * fa2
+            fb1, fb2 = _accelerations(s, q1 + h2 * dq1, q2 + h2 * dq2, y1, y2, a1, a2)
+            z1, z2 = dq1 + h2 * fb1, dq2 + h2 * fb2
+            fc1, fc2 = _accelerations(s, q1 + h2 * y1, q2 + h2 * y2, z1, z2, a1, a2)
+            o1, o2 = dq1 + h * fc1, dq2 + h * fc2
+            fd1, fd2 = _accelerations(s, q1 + h * z1, q2 + h * z2, o1, o2, a1, a2)
+            q1, q2 = q1 + h6 * (dq1 + 2 * (y1 + z1) + o1), q2 + h6 * (dq2 + 2 * (y2 + z2) + o2)
+            dq1 = dq1 + h6 * (fa1 + 2 * (fb1 + fc1) + fd1)
+            dq2 = dq2 + h6 * (fa2 + 2 * (fb2 + fc2) + fd2)
+        if not (abs(q1) <= s.q_max and abs(q2) <= s.q_max and abs(dq1) <= s.dq_max
+                and abs(dq2) <= s.dq_max):
+            state[0], state[1], state[2], state[3] = q1, q2, dq1, dq2
+            return step
+    state[0], state[1], state[2], state[3], state[4] = q1, q2, dq1, dq2, p1
+    state[5], state[6], state[7], state[8], state[9] = p2, v1, v2, w1, w2
+    count[0], count[1], count[2] = started, k, pending
+    return -1
+
+
+def unsupported(controller, plant, measure, actuate, friction, samples):
+    """Why the compiled loop cannot run this configuration, or None if it can.
+
+    Parameters
+    ----------
+    controller : prr.control.Controller
+        Covered: a single `PDG` or `PRG` (not a subclass, not a batch) whose reference
+        is a `prr.trajectory.SampledReference` on its sample grid holding every sample
+        of the run, or `prr.trajectory.Rest`.
+    plant : object
+        Covered: a `prr.arm.TwoLinkArm`.
+    measure, actuate, friction : object or None
+        Covered: None, a `prr.hardware.EncoderReading`, `Actuator`, `Friction`.
+    samples : int
+        Samples of the run, t_end / Ts + 1.
+
+    Returns
+    -------
+    str or None
+        What is not covered, in words; None when the kernel runs it.
+
+    Examples
+    --------
+    >>> from prr.control import PRG
+    >>> print(unsupported(PRG(), TwoLinkArm(), None, None, None, 25001))
+    None
+    >>> unsupported(PRG(), TwoLinkArm(), None, None, print, 25001)
+    'friction is a builtin_function_or_method, not a prr.hardware.Friction'
+    """
+    if type(controller) not in (PDG, PRG) or controller.batch is not None:
+        return "the controller is not a single prr.control.PDG or PRG"
+    ref = controller.reference
+    if type(ref) is SampledReference:
+        if ref.sample_time != controller.sample_time:
+            return "the reference table is on another grid than the controller's samples"
+        if len(ref.t) < samples:
+            return f"the reference table ends at {ref.t_end:g} s, before the run"
+    elif type(ref) is not Rest:
+        return f"the reference is a {type(ref).__name__}, not a prr.trajectory.SampledReference"
+    if type(plant) is not TwoLinkArm:
+        return "the plant is not a prr.arm.TwoLinkArm"
+    for name, seam, kind in (("measure", measure, EncoderReading), ("actuate", actuate, Actuator),
+                             ("friction", friction, Friction)):
+        if seam is not None and type(seam) is not kind:
+            return f"{name} is a {type(seam).__name__}, not a prr.hardware.{kind.__name__}"
+    return None
+
+
+def _table(reference, samples):
+    """The reference as one array (samples, 6): q1*, q2*, dq1*, dq2*, ddq1*, ddq2*."""
+    if type(reference) is Rest:
+        return np.zeros((samples, 6))
+    return np.concatenate([reference.q[:samples], reference.dq[:samples], reference.ddq[:samples]],
+                          axis=1)
+
+
+def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, friction, q_max, dq_max):
+    """Run the loop compiled, for a configuration `unsupported` accepts.
+
+    Parameters
+    ----------
+    controller : prr.control.PDG or prr.control.PRG
+        Reset (as every seam) by the caller; the kernel reads its settings and leaves
+        it, and the seams, as they are.
+    samples : int
+        Number of samples K + 1 (t_end = K Ts).
+    substeps : int
+        RK4 steps per sample, >= 1.
+    plant : prr.arm.TwoLinkArm
+    q0, dq0 : tuple of 2 float
+        Initial state in rad and rad/s.
+    measure, actuate, friction : prr.hardware seams or None
+        As in `prr.simulate.simulate`.
+    q_max, dq_max : float
+        Divergence bounds in rad and rad/s.
+
+    Returns
+    -------
+    data : ndarray, shape (samples, 12)
+        Per sample q1, q2, dq1, dq2, the measured q1, q2, the commanded and the applied
+        torques (the columns `prr.simulate` records), and the end effector's x, y.
+    diverged : tuple or None
+        (sample, q1, q2, dq1, dq2): the state after sample `sample` left the bounds;
+        None if the run ended normally.
+
+    Examples
+    --------
+    >>> from prr.control import PRG
+    >>> data, diverged = run(PRG(), 3, 1, TwoLinkArm(), (0.0, 0.0), (0.0, 0.0),
+    ...                      None, None, None, 100.0, 1000.0)
+    >>> data.shape, diverged
+    ((3, 12), None)
+    """
+    s = _setup(controller, samples, substeps, plant, measure, actuate, friction, q_max, dq_max)
+    ref = _table(controller.reference, samples)
+    noise = measure.noise_table(samples) if s.has_noise else np.zeros((0, 2))
+    state = np.zeros(10)
+    state[0:4] = q0[0], q0[1], dq0[0], dq0[1]
+    count = np.zeros(3, dtype=np.int64)
+    buf1, buf2 = np.zeros(max(s.L1, 1)), np.zeros(max(s.L2, 1))
+    rec = np.empty((samples, 12))
+    diverged = None
+    for k0 in range(0, samples, CHUNK):
+        step = _loop(s, k0, min(k0 + CHUNK, samples), ref, noise, state, count, buf1, buf2, rec)
+        if step >= 0:
+            diverged = (step, *state[0:4].tolist())
+            break
+    return rec, diverged
+
+
+def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_max, dq_max):
+    a, b, c, g1, g2 = map(float, plant.constants)
+    ma, mb, mc, mg1, mg2 = map(float, controller._k)
+    kP1, kP2 = map(float, controller._kP)
+    alpha = beta = 0.0
+    of_q = 0
+    n1 = n2 = L1 = L2 = 0
+    a1 = a2 = b1 = b2 = 0.0
+    if type(controller) is PDG:
+        kind, (k1, k2) = _PD, map(float, controller._kD)
+        alpha, beta = float(controller._alpha), float(controller._beta)
+        of_q = int(controller.derivative == "q")
+    else:
+        kind, (k1, k2) = _PR, map(float, controller._kR)
+        line1, line2 = controller.delay_lines
+        n1, a1, b1, L1 = int(line1._n), float(line1._a), float(line1._b), int(line1.length)
+        n2, a2, b2, L2 = int(line2._n), float(line2._a), float(line2._b), int(line2.length)
+    D = tuple(map(float, plant.D))
+    encoder = measure is not None and measure.encoder is not None
+    noisy = measure is not None and bool(measure.noise)
+    saturate = actuate is not None and actuate.tau_max is not None
+    tau1, tau2 = map(float, actuate.tau_max) if saturate else (0.0, 0.0)
+    fd1, fd2 = map(float, friction.viscous) if friction is not None else (0.0, 0.0)
+    fc1, fc2 = map(float, friction.coulomb) if friction is not None else (0.0, 0.0)
+    return Setup(
+        int(samples - 1), float(controller.sample_time), int(substeps), float(q_max), float(dq_max),
+        a, b, c, g1, g2, int(D != (0.0, 0.0)), D[0], D[1],
+        float(plant.params.L1), float(plant.params.L2),
+        ma, mb, mc, mg1, mg2,
+        kind, kP1, kP2, k1, k2,
+        alpha, beta, of_q,
+        n1, a1, b1, L1, n2, a2, b2, L2,
+        int(noisy), float(measure.encoder.resolution) if encoder else 0.0,
+        int(actuate.delay) if actuate is not None else 0, int(saturate), tau1, tau2,
+        int(friction is not None), fd1, fd2, fc1, fc2,
+        float(friction.smoothing) if friction is not None else 1.0)

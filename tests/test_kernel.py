@@ -1,0 +1,253 @@
+"""The compiled loop (prr.kernel) against the plain loop of prr.simulate: equal bit for bit
+for every configuration it covers, the same divergence, the plain loop for the rest,
+the limits before starting, Ctrl-C between chunks, and a cache that may not be written."""
+import math
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+from prr import experiments, hardware, kernel, params, simulate as sim, tuning
+from prr.arm import TwoLinkArm
+from prr.control import PDG, PRG
+from prr.simulate import DivergenceError, simulate
+from prr.trajectory import PaperTrajectory, Rest
+
+FIELDS = ("t", "q", "dq", "q_ref", "e", "tau", "tau_cmd", "q_measured", "x", "y", "x_ref", "y_ref")
+# The compiled loop computes x, y with the C library's sin and cos, the plain loop with
+# numpy's: the same functions where numpy calls the C library (it does here; a SIMD
+# build of numpy may differ in the last bit, 1e-16 m).
+NUMPY_IS_LIBM = all(np.sin(v) == math.sin(v) and np.cos(v) == math.cos(v)
+                    for v in np.linspace(-4.0, 4.0, 1001).tolist())
+
+
+def assert_same(a, b):
+    for name in FIELDS:
+        x, y = getattr(a, name), getattr(b, name)
+        if name in ("x", "y") and not NUMPY_IS_LIBM:
+            np.testing.assert_allclose(x, y, rtol=0, atol=1e-12, err_msg=name)
+        else:
+            # equal bits: also -0.0 against 0.0 and NaN where NaN
+            assert x.shape == y.shape and x.tobytes() == y.tobytes(), name
+    assert a.settings.keys() == b.settings.keys()
+
+
+def both(controller, t_end, **kwargs):
+    return (simulate(controller, t_end, engine="python", **kwargs),
+            simulate(controller, t_end, engine="compiled", **kwargs))
+
+
+BENCHES = {
+    "ideal": hardware.Bench(),
+    "paper": hardware.Bench.paper(),
+    "paper, computation delay": hardware.Bench.paper(computation_delay=1, seed=3),
+    "noise, exact angles": hardware.Bench(noise=1e-3, seed=5),
+    "encoder, no noise": hardware.Bench(encoder=params.Encoder(ppr=2500)),
+    "saturation and Coulomb": hardware.Bench(saturation=(2.0, 0.2), coulomb=(0.1, 0.01)),
+}
+CONTROLLERS = {
+    "PD+G e tustin": lambda b: b.pd(300.0),
+    "PD+G e backward": lambda b: b.pd(100.0, discretization="backward"),
+    "PD+G e no filter": lambda b: b.pd(None),
+    "PD+G q tustin": lambda b: b.pd(300.0, derivative="q"),
+    "PD+G q no filter": lambda b: b.pd(None, derivative="q"),
+    "PR+G bench delays": lambda b: b.pr(),
+    "PR+G linear": lambda b: PRG(delay_mode="linear"),
+    "PR+G round": lambda b: PRG(delay_mode="round"),
+}
+
+
+@pytest.mark.parametrize("bench", BENCHES, ids=list(BENCHES))
+@pytest.mark.parametrize("make", CONTROLLERS, ids=list(CONTROLLERS))
+def test_compiled_loop_equals_the_plain_loop(bench, make):
+    b = BENCHES[bench]
+    plain, compiled = both(CONTROLLERS[make](b), 3.0, **b.seams())
+    assert_same(plain, compiled)
+    assert np.abs(plain.e).max() > 1e-6                  # the arm moved (the move starts at 1.5 s)
+
+
+@pytest.mark.parametrize("make", [lambda b: b.pd(300.0), lambda b: b.pr()], ids=["PD+G", "PR+G"])
+def test_full_paper_bench_run_is_the_same(make):
+    b = hardware.Bench.paper()
+    plain, compiled = experiments.run(b, make(b), 25.0, engine="python"), experiments.run(b, make(b), 25.0)
+    assert_same(plain, compiled)
+
+
+@pytest.mark.parametrize("kwargs", [
+    {"plant": TwoLinkArm(D=(0.05, 0.004))},
+    {"plant": TwoLinkArm().scaled(1.3)},
+    {"substeps": 3},
+    {"q0": (0.02, -0.01), "dq0": (0.5, -0.3)},
+    {"q_max": 50.0, "dq_max": 500.0},
+], ids=["plant D", "other plant", "substeps", "initial state", "bounds"])
+def test_plant_options_are_the_same(kwargs):
+    b = hardware.Bench.paper()
+    for c in (b.pd(300.0), b.pr()):
+        assert_same(*both(c, 2.0, **b.seams(), **kwargs))
+
+
+def test_model_gains_and_reference_options_are_the_same():
+    b = hardware.Bench.paper()
+    model = TwoLinkArm().scaled(0.8)
+    assert_same(*both(PRG(tuning.pr_gains([60, 50], 0.5, 400), model=model), 2.0, **b.seams()))
+    assert_same(*both(PDG(tuning.pd_gains([40, 40], 0.9), model=model), 2.0, **b.seams()))
+    assert_same(*both(PRG(reference=Rest()), 1.0, q0=(0.05, -0.02), **b.seams()))
+    table = PaperTrajectory().sampled(params.SAMPLE_TIME, 2.0)
+    assert_same(*both(PDG(reference=table, derivative="q"), 2.0, **b.seams()))
+
+
+def test_divergence_is_the_same():
+    g = tuning.paper_pr_gains()
+    bad = tuning.PRGains(0, g.T, g.kP, np.array([3000.0, 368.0]), 0)
+    errors = []
+    for engine in ("python", "compiled"):
+        with pytest.raises(DivergenceError) as info:
+            simulate(PRG(bad), 25.0, q0=(0.01, 0.0), engine=engine)
+        errors.append(info.value)
+    a, b = errors
+    assert (a.t, a.joint, a.name, a.value, a.bound, a.run) == (b.t, b.joint, b.name, b.value, b.bound, b.run)
+    assert str(a) == str(b) and a.joint == 1
+    # kP Ts^2 = 10 > 4: the sampled loop is unstable, on the bench without saturation.
+    pd = PDG(tuning.PDGains(np.array([1e7, 1e7]), np.array([0.0, 0.0])))
+    errors = []
+    for engine in ("python", "compiled"):
+        with pytest.raises(DivergenceError) as info:
+            simulate(pd, 5.0, engine=engine, **hardware.Bench.paper(saturation=None).seams())
+        errors.append(info.value)
+    assert str(errors[0]) == str(errors[1]) and errors[0].name == "dq"
+
+
+def test_the_compiled_loop_runs_by_default_and_leaves_the_seams_reset(monkeypatch):
+    calls = []
+    run = kernel.run
+    monkeypatch.setattr(kernel, "run", lambda *a, **k: calls.append(1) or run(*a, **k))
+    b = hardware.Bench.paper()
+    seams = b.seams()
+    one = simulate(b.pd(300.0), 1.0, **seams)
+    two = simulate(b.pd(300.0), 1.0, **seams)          # the same noise again: seeded, reset
+    assert len(calls) == 2
+    assert_same(one, two)
+
+
+class Reading(hardware.EncoderReading):
+    """A subclass: it might change the reading, so the plain loop runs it."""
+
+
+@pytest.mark.parametrize("case, kwargs, controller", [
+    ("LoopDamping", {"friction": hardware.LoopDamping((70.0, 63.0))}, PRG),
+    ("a callable", {"measure": lambda t, q1, q2: (round(q1, 3), q2)}, PRG),
+    ("a subclass of a seam", {"measure": Reading(params.ENCODER)}, PDG),
+    ("the exact reference", {}, lambda: PRG(reference=PaperTrajectory())),
+    ("a table too short", {}, lambda: PDG(reference=PaperTrajectory().sampled(1e-3, 0.5))),
+    ("a table on another grid", {}, lambda: PDG(reference=PaperTrajectory().sampled(5e-4, 2.0))),
+], ids=lambda x: x if isinstance(x, str) else "")
+def test_what_the_kernel_does_not_cover_runs_the_plain_loop(case, kwargs, controller, monkeypatch):
+    called = []
+    monkeypatch.setattr(kernel, "run", lambda *a, **k: called.append(1))
+    auto = simulate(controller(), 1.0, **kwargs)
+    assert called == []
+    assert_same(auto, simulate(controller(), 1.0, engine="python", **kwargs))
+    with pytest.raises(ValueError, match="engine='compiled' cannot run this simulation: "):
+        simulate(controller(), 1.0, engine="compiled", **kwargs)
+
+
+def test_batches_and_workers_give_the_compiled_runs():
+    b = hardware.Bench.paper()
+    controllers = [b.pd(300.0), b.pr()]
+    one_by_one = experiments.run(b, controllers, 2.0)
+    for c, run in zip(controllers, one_by_one):
+        assert_same(run, experiments.run(b, c, 2.0, engine="python"))
+    vectorized = experiments.run(b, [b.pr(), b.pr()], 2.0, vectorize=True)   # numpy, not the kernel
+    np.testing.assert_allclose(vectorized[0].q, one_by_one[1].q, rtol=0, atol=1e-9)
+
+
+def test_engine_is_checked_and_limits_apply_before_starting():
+    with pytest.raises(ValueError, match="engine must be one of"):
+        simulate(PRG(), 1.0, engine="fast")
+    with pytest.raises(ValueError, match="MAX_STEPS"):
+        simulate(PRG(reference=Rest()), 1e5, engine="compiled")
+
+
+def test_the_paper_noise_table_is_the_stream_the_reading_draws():
+    read = hardware.EncoderReading(None, noise=0.01, seed=7)
+    table = read.noise_table(10_000)          # three blocks of the Generator
+    drawn = np.array([read(0.0, 0.0, 0.0) for _ in range(10_000)])
+    assert drawn.tobytes() == table.tobytes() and not table.flags.writeable
+    assert hardware.EncoderReading(None).noise_table(3).tolist() == [[0.0, 0.0]] * 3
+    with pytest.raises(ValueError, match="n must be"):
+        read.noise_table(-1)
+
+
+def test_ctrl_c_stops_a_compiled_run_between_chunks(monkeypatch):
+    monkeypatch.setattr(kernel, "CHUNK", 50)
+    chunks = []
+    loop = kernel._loop
+
+    def counted(*args):
+        chunks.append(1)
+        return loop(*args)
+
+    monkeypatch.setattr(kernel, "_loop", counted)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    timer = threading.Timer(0.05, os.kill, (os.getpid(), signal.SIGINT))
+    try:
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            simulate(PRG(reference=Rest()), 400.0, q0=(0.01, 0.0), engine="compiled")
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
+    assert 0 < len(chunks) < 400_001 // 50          # stopped before the end
+
+
+SRC = pathlib.Path(kernel.__file__).resolve().parent
+
+SCRIPT = """
+import numpy as np
+from prr import hardware, kernel, simulate
+b = hardware.Bench.paper()
+c = simulate.simulate(b.pr(), 1.0, engine="compiled", **b.seams())
+p = simulate.simulate(b.pr(), 1.0, engine="python", **b.seams())
+print(kernel._loop._cache._cache_path if hasattr(kernel._loop._cache, "_cache_path") else "memory",
+      c.tau.tobytes() == p.tau.tobytes())
+"""
+
+
+def _in_read_only_package(tmp_path, env):
+    """Run SCRIPT with a copy of the package mounted read-only (Linux, as root)."""
+    if shutil.which("unshare") is None or os.geteuid() != 0:
+        pytest.skip("needs unshare and root for a read-only mount")
+    tmp_path = tmp_path / f"run{len(list(tmp_path.iterdir()))}"
+    copy = tmp_path / "prr"
+    shutil.copytree(SRC, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    command = (f"mount --bind -o ro {copy} {copy} && exec {sys.executable} -c '{SCRIPT}'")
+    out = subprocess.run(["unshare", "-m", "sh", "-c", command], capture_output=True, text=True,
+                         env={**os.environ, "PYTHONPATH": str(tmp_path), **env}, timeout=300)
+    if "mount" in out.stderr and out.returncode:
+        pytest.skip(f"cannot mount here: {out.stderr.strip()}")
+    assert out.returncode == 0, out.stderr
+    return out.stdout.split()
+
+
+def test_a_read_only_package_caches_elsewhere_or_compiles_in_memory(tmp_path):
+    cache = tmp_path / "cache"
+    where, same = _in_read_only_package(tmp_path, {"NUMBA_CACHE_DIR": str(cache)})
+    assert same == "True" and where.startswith(str(cache)) and any(cache.rglob("*.nbi"))
+    # No writable directory at all (only the in-tree locator allowed): compiled in memory.
+    where, same = _in_read_only_package(tmp_path, {"NUMBA_CACHE_LOCATOR_CLASSES": "InTreeCacheLocator"})
+    assert (where, same) == ("memory", "True")
+
+
+def test_unsupported_names_what_is_missing():
+    arm = TwoLinkArm()
+    assert kernel.unsupported(PRG(), arm, None, None, None, 25001) is None
+    assert "batch" not in (kernel.unsupported(PRG(), arm, None, None, None, 25002) or "batch")
+    assert "ends at 25 s" in kernel.unsupported(PRG(), arm, None, None, None, 25002)
+    assert "single" in kernel.unsupported(PRG.stack([PRG(), PRG()]), arm, None, None, None, 10)
+    assert "plant" in kernel.unsupported(PRG(), "arm", None, None, None, 10)
