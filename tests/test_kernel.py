@@ -123,16 +123,20 @@ def test_divergence_is_the_same():
     assert str(errors[0]) == str(errors[1]) and errors[0].name == "dq"
 
 
-def test_the_compiled_loop_runs_by_default_and_leaves_the_seams_reset(monkeypatch):
+def test_auto_runs_the_plain_loop_until_the_kernel_pays(monkeypatch):
     calls = []
     run = kernel.run
     monkeypatch.setattr(kernel, "run", lambda *a, **k: calls.append(1) or run(*a, **k))
+    monkeypatch.setattr(kernel, "_COMPILED", {})               # as in a fresh process
+    monkeypatch.setattr(sim, "_PLAIN_SAMPLES", [0])
     b = hardware.Bench.paper()
     seams = b.seams()
-    one = simulate(b.pd(300.0), 1.0, **seams)
-    two = simulate(b.pd(300.0), 1.0, **seams)          # the same noise again: seeded, reset
-    assert len(calls) == 2
-    assert_same(one, two)
+    runs = [simulate(b.pd(300.0), 25.0, **seams) for _ in range(5)]
+    assert len(calls) == 2 and kernel.loaded()    # 3 x 25,001 samples plain, then compiled
+    for one in runs[1:]:
+        assert_same(runs[0], one)                 # the same noise again: seeded, reset
+    simulate(b.pd(300.0), 0.1, **seams)
+    assert len(calls) == 3                        # loaded: compiled from now on
 
 
 class Reading(hardware.EncoderReading):
@@ -187,13 +191,13 @@ def test_the_paper_noise_table_is_the_stream_the_reading_draws():
 def test_ctrl_c_stops_a_compiled_run_between_chunks(monkeypatch):
     monkeypatch.setattr(kernel, "CHUNK", 50)
     chunks = []
-    loop = kernel._loop
+    loop = kernel.load()
 
     def counted(*args):
         chunks.append(1)
         return loop(*args)
 
-    monkeypatch.setattr(kernel, "_loop", counted)
+    monkeypatch.setattr(kernel, "load", lambda: counted)
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.05, os.kill, (os.getpid(), signal.SIGINT))
     try:
@@ -214,7 +218,8 @@ from prr import hardware, kernel, simulate
 b = hardware.Bench.paper()
 c = simulate.simulate(b.pr(), 1.0, engine="compiled", **b.seams())
 p = simulate.simulate(b.pr(), 1.0, engine="python", **b.seams())
-print(kernel._loop._cache._cache_path if hasattr(kernel._loop._cache, "_cache_path") else "memory",
+loop = kernel.load()
+print(loop._cache._cache_path if hasattr(loop._cache, "_cache_path") else "memory",
       c.tau.tobytes() == p.tau.tobytes())
 """
 

@@ -47,7 +47,6 @@ Manipulators".
 from collections import namedtuple
 import math
 
-import numba
 import numpy as np
 
 from .arm import TwoLinkArm
@@ -55,7 +54,7 @@ from .control import PDG, PRG
 from .hardware import Actuator, EncoderReading, Friction
 from .trajectory import Rest, SampledReference
 
-__all__ = ["unsupported", "run", "CHUNK"]
+__all__ = ["unsupported", "run", "load", "loaded", "CHUNK"]
 
 CHUNK = 100_000
 """Samples per call of the compiled loop (about 10 ms): Ctrl-C is handled between calls."""
@@ -83,21 +82,59 @@ Setup = namedtuple("Setup", [
 ])
 
 
-def _jit(function):
-    """numba's compiled version of `function`, kept in its on-disk cache when a cache
-    directory is writable (numba refuses ``cache=True`` at once when none is).
-
-    ``error_model="numpy"`` leaves out the zero-division checks of Python's model (5 %
-    of the run): no divisor here can be 0 (det M > 0 for every arm with I1, I2 > 0;
-    the encoder resolution, the friction smoothing and Ts are validated > 0)."""
-    options = {"error_model": "numpy"}
-    try:
-        return numba.njit(cache=True, **options)(function)
-    except RuntimeError:
-        return numba.njit(**options)(function)
+_COMPILED = {}
 
 
-@_jit
+def load():
+    """Import numba and compile the loop, or read it from numba's on-disk cache.
+
+    The first call in a process does it (seconds cold, under a second from the cache);
+    later calls return the same compiled function. `run` calls it; a dashboard calls
+    it up front so that its first slider step is fast.
+
+    Returns
+    -------
+    numba.core.registry.CPUDispatcher
+        The compiled loop.
+
+    Raises
+    ------
+    ImportError
+        If numba is not installed.
+    """
+    if not _COMPILED:
+        import numba        # here, not at the top: a process that never compiles skips it
+
+        # error_model="numpy" leaves out the zero-division checks of Python's model (5 %
+        # of a run): no divisor here can be 0 (det M > 0 for every arm with I1, I2 > 0;
+        # the encoder resolution, the friction smoothing and Ts are validated > 0).
+        options = {"error_model": "numpy"}
+
+        def jit(function):
+            try:
+                return numba.njit(cache=True, **options)(function)
+            except RuntimeError:    # numba refuses cache=True when no cache directory is writable
+                return numba.njit(**options)(function)
+
+        # The loop calls the helpers by their global names: numba compiles them into it
+        # (the names are bound to the compiled functions, which keep the Python ones).
+        g = globals()
+        for name in ("_accelerations", "_torque", "_loop"):
+            g[name] = jit(getattr(g[name], "py_func", g[name]))
+        _COMPILED["loop"] = g["_loop"]
+    return _COMPILED["loop"]
+
+
+def loaded():
+    """Whether this process has loaded the compiled loop (`load`).
+
+    Returns
+    -------
+    bool
+    """
+    return bool(_COMPILED)
+
+
 def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
     # prr.arm.accelerations, term for term; the friction seam first, as simulate's f.
     if s.has_friction:
@@ -116,7 +153,6 @@ def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
     return (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det
 
 
-@_jit
 def _torque(s, q1, q2, u1, u2):
     # prr.arm.inverse_dynamics with the controller's model: M(q) u + G(q), eq (11).
     b2 = s.mb * math.cos(q2)
@@ -126,7 +162,6 @@ def _torque(s, q1, q2, u1, u2):
     return t1 + (s.mg1 * math.sin(q1) + gs), t2 + gs
 
 
-@_jit
 def _loop(s, k0, k1, ref, noise, state, count, buf1, buf2, rec):
     """Samples k0 ... k1 - 1 of the loop; returns -1, or the sample after which the
     state left its bounds. `state` and `count` carry the loop from chunk to chunk."""
@@ -310,8 +345,9 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     buf1, buf2 = np.zeros(max(s.L1, 1)), np.zeros(max(s.L2, 1))
     rec = np.empty((samples, 12))
     diverged = None
+    loop = load()
     for k0 in range(0, samples, CHUNK):
-        step = _loop(s, k0, min(k0 + CHUNK, samples), ref, noise, state, count, buf1, buf2, rec)
+        step = loop(s, k0, min(k0 + CHUNK, samples), ref, noise, state, count, buf1, buf2, rec)
         if step >= 0:
             diverged = (step, *state[0:4].tolist())
             break

@@ -44,7 +44,7 @@ from .dde import solve_dde
 from .trajectory import PaperTrajectory, SampledReference
 
 __all__ = ["SimulationResult", "DivergenceError", "simulate", "simulate_batch", "simulate_dde",
-           "MAX_STEPS", "MAX_BYTES", "ENGINES"]
+           "MAX_STEPS", "MAX_BYTES", "ENGINES", "AUTO_COMPILE_AFTER"]
 
 Q_MAX = 100.0
 """Default bound on |q| in rad beyond which a run counts as diverged."""
@@ -280,16 +280,31 @@ ENGINES = ("auto", "python", "compiled")
 the plain loop), "python" (the plain loop, the readable reference), "compiled"."""
 
 
+AUTO_COMPILE_AFTER = 100_000
+"""engine="auto" runs the plain loop until this process has simulated this many samples
+with it (four 25 s runs, about a second), then the compiled kernel: loading the kernel
+costs about that (importing numba and reading its cache), so a process that runs a few
+scenarios does not pay it. The results are the same bit for bit either way. Once the
+kernel is loaded (`prr.kernel.load`, as a dashboard does up front), "auto" uses it."""
+
+_PLAIN_SAMPLES = [0]
+
+
 def _kernel(engine, controller, plant, measure, actuate, friction, samples):
     """The `prr.kernel` module if this run goes to it, else None (the plain loop)."""
-    try:
-        from . import kernel
-    except ImportError as error:                  # numba missing: the plain loop does it
-        reason, kernel = f"numba cannot be imported ({error})", None
-    else:
-        reason = kernel.unsupported(controller, plant, measure, actuate, friction, samples)
+    from . import kernel
+
+    reason = kernel.unsupported(controller, plant, measure, actuate, friction, samples)
+    if reason is None and engine == "auto" and not kernel.loaded():
+        if _PLAIN_SAMPLES[0] + samples < AUTO_COMPILE_AFTER:
+            _PLAIN_SAMPLES[0] += samples
+            return None
     if reason is None:
-        return kernel
+        try:
+            kernel.load()
+            return kernel
+        except ImportError as error:              # numba missing: the plain loop does it
+            reason = f"numba cannot be imported ({error})"
     if engine == "compiled":
         raise ValueError(f"engine='compiled' cannot run this simulation: {reason}; "
                          "use engine='auto' or 'python'")
@@ -398,8 +413,8 @@ def simulate(controller, t_end=25.0, plant=None, q0=None, dq0=(0.0, 0.0), measur
         "python": the plain loop on floats, the readable reference. "compiled": the
         same loop compiled by `prr.kernel` (PD+G and PR+G with the seams of
         `prr.hardware` and a `SampledReference`; a hundred times faster, equal bit for
-        bit). "auto" (default): compiled where the kernel covers the run, else the
-        plain loop.
+        bit). "auto" (default): compiled where the kernel covers the run, once it pays
+        (see `AUTO_COMPILE_AFTER`), else the plain loop.
 
     Any of `measure`, `actuate`, `friction` with a ``reset()`` method is reset first.
 
