@@ -77,7 +77,39 @@ def test_tracking_dashboard_shows_the_runs_prr_computes():
         peak = 1e3 * runs[kind].peak_error()
         assert f"{name}: peak |e| = {peak[0]:.3f}, {peak[1]:.3f} mrad" in d.label.value
         np.testing.assert_array_equal(d.runs[kind].tau, runs[kind].tau)   # seeded: identical
-    assert d.update(kappa=-5000.0) is None and "kappa must be" in d.label.value
+    assert d.update(kappa=-5000.0) is None and "kappa must be" in d.status.value
+
+
+def test_tracking_dashboard_shows_that_it_computes():
+    d = widgets.tracking_dashboard(t_end=1.0)
+    assert not d.busy and d.status.value == "" and "prr-busy" not in d.image._dom_classes
+    seen = []
+    simulate = d.simulate
+
+    def watched(**settings):
+        seen.append((d.busy, d.status.value, tuple(d.image._dom_classes)))
+        return simulate(**settings)
+
+    d.simulate = watched
+    d.sliders["delta"].value = 0.6
+    assert seen == [(True, "<span class='prr-computing'>computing...</span>", ("prr-busy",))]
+    assert not d.busy and d.status.value == "" and d.image._dom_classes == ()
+    assert widgets.BUSY_STYLE in [c.value for c in d.widget.children if isinstance(c, widgets.w.HTML)]
+
+
+# delta = 1 with kappa = 0 is on the sliders and admits no real triple root.
+@pytest.mark.parametrize("move", [{"kappa": -5000.0}, {"delta": 1.0, "kappa": 0.0}])
+def test_tracking_dashboard_keeps_the_last_valid_figure_on_invalid_input(move):
+    d = widgets.tracking_dashboard(t_end=1.0)
+    d.sliders["damping"].value = 10.0
+    figure, label, runs = d.image.value, d.label.value, d.runs
+    assert d.update(**move) is None
+    assert (d.image.value, d.label.value, d.runs) == (figure, label, runs)
+    assert "No result for these settings:" in d.status.value
+    assert "still those of nu = 50, delta = 0.7, kappa = 196, c = 10 1/s" in d.status.value
+    assert not d.busy and "prr-busy" not in d.image._dom_classes
+    d.sliders["damping"].value = 20.0         # valid again: the message goes
+    assert d.status.value == "" and d.image.value != figure
 
 
 def test_frequency_explorer_links_every_slider_to_its_stacks():

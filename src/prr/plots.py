@@ -760,9 +760,19 @@ class TrackingDashboardFigure:
             fig.canvas.draw()
             fig.set_layout_engine("none")  # laid out once: redraws keep it and are faster
         self.figure, self.axes = fig, axes
+        self.tau_max = tuple(tau_max)
+        # The lines and the title are drawn over a saved background of everything else.
+        self._animated = [*self.lines.values(), self.title]
+        for artist in self._animated:
+            artist.set_animated(True)
+        self._background = None
 
     def update(self, pd, pr, title):
         """Show the runs `pd` and `pr` (`prr.simulate.SimulationResult`); return PNG bytes.
+
+        The axes keep their limits while the data fit in them and fill a third of them;
+        then only the lines and the title are redrawn over the saved background (half
+        the time of a full redraw, which happens when the limits change).
 
         Parameters
         ----------
@@ -778,16 +788,44 @@ class TrackingDashboardFigure:
             The figure as PNG.
         """
         k = self.stride
+        ranges = {}
         for kind, run in (("pd", pd), ("pr", pr)):
             for j in range(2):
-                self.lines[kind, "e", j].set_data(run.t[::k], 1e3 * run.e[::k, j])
-                self.lines[kind, "tau", j].set_data(run.t[::k], run.tau[::k, j])
-        for ax in self.axes.flat:
-            ax.relim()
-            ax.autoscale_view()
+                for name, y in (("e", 1e3 * run.e[::k, j]), ("tau", run.tau[::k, j])):
+                    self.lines[kind, name, j].set_data(run.t[::k], y)
+                    lo, hi = ranges.get((name, j), (np.inf, -np.inf))
+                    ranges[name, j] = min(lo, np.nanmin(y)), max(hi, np.nanmax(y))
+        changed = self._background is None
+        t_end = max(pd.t[-1], pr.t[-1])
+        for (name, j), (lo, hi) in ranges.items():
+            ax = self.axes[0 if name == "e" else 1, j]
+            if name == "tau":
+                lo, hi = min(lo, -self.tau_max[j]), max(hi, self.tau_max[j])
+            new = _steady_limits(lo, hi, ax.get_ylim())
+            if new != ax.get_ylim() or ax.get_xlim() != (0.0, t_end):
+                ax.set_ylim(*new)
+                ax.set_xlim(0.0, t_end)
+                changed = True
         self.title.set_text(title)
-        self.figure.canvas.draw()
-        return _encode_png(self.figure.canvas)
+        canvas = self.figure.canvas
+        if changed:                        # the axes themselves change: draw all, keep them
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(self.figure.bbox)
+        else:
+            canvas.restore_region(self._background)
+        for artist in self._animated:
+            self.figure.draw_artist(artist)
+        return _encode_png(canvas)
+
+
+def _steady_limits(lo, hi, current):
+    """Limits holding [lo, hi]: `current` while they hold it and it fills a third of
+    them, else [lo, hi] with a margin of 10 % on each side (room for the next step)."""
+    a, b = current
+    if a <= lo and hi <= b and hi - lo >= (b - a) / 3:
+        return current
+    margin = 0.1 * (hi - lo) if hi > lo else max(abs(hi), 1e-9)
+    return lo - margin, hi + margin
 
 
 def _encode_png(canvas):

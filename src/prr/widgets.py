@@ -16,7 +16,9 @@ nested ``Stack`` widgets), so they work with no kernel. Every picture is compute
 PD+G and PR+G with the gains of the same nu, delta and kappa (and omega0 = nu,
 zeta = delta for PD+G, as in Section V), the plant's viscous damping, the cut-off
 omega_c of the dirty derivative and the encoder resolution as sliders, and redraws the
-errors and torques of both in place; the two runs go side by side in two processes.
+errors and torques of both in place; both runs go to the compiled loop of `prr.kernel`
+(a few milliseconds each), so a step takes about 0.1 s, with "computing..." shown and
+the figure dimmed meanwhile.
 
 `frequency_explorer` puts sliders for omega_c, nu, delta and kappa on the
 noise-to-torque responses of `prr.frequency`, precomputed on a grid like
@@ -27,6 +29,7 @@ Examples
 >>> sorted(EXPLORER_GRID)
 ['delta', 'kappa', 'nu']
 """
+import html
 import io
 
 from IPython.display import display
@@ -34,7 +37,7 @@ import ipywidgets as w
 import numpy as np
 from PIL import Image
 
-from . import experiments, frequency, hardware, params, plots, progressbar, regions, tuning, validate
+from . import experiments, frequency, hardware, kernel, params, plots, progressbar, regions, tuning, validate
 from .arm import TwoLinkArm
 from .regions import SIGMA_FRACTIONS, U_MAX, V_MAX
 from .simulate import DivergenceError
@@ -328,6 +331,10 @@ def _compact_png(png):
     return out.getvalue()
 
 
+BUSY_STYLE = "<style>.prr-busy { opacity: 0.4; transition: opacity 0.1s; }</style>"
+"""The look of a dashboard's figure while it is recomputed: dimmed."""
+
+
 class TrackingDashboard:
     """PD+G beside PR+G on the simulated test bench, driven by sliders.
 
@@ -352,6 +359,12 @@ class TrackingDashboard:
         "nu", "delta", "kappa", "damping" (sliders), "omega_c", "ppr" (drop-downs).
     runs : dict
         "pd" and "pr": the last `prr.simulate.SimulationResult` of each.
+    status : ipywidgets.HTML
+        The line above the figure: "computing..." while a step computes (the figure is
+        dimmed meanwhile), the reason when the settings give no result (the figure and
+        the figures of merit then stay those of the last valid settings), else empty.
+    busy : bool
+        True while a step computes.
 
     Raises
     ------
@@ -361,6 +374,12 @@ class TrackingDashboard:
     See Also
     --------
     tracking_dashboard, prr.hardware.Bench.paper
+
+    Notes
+    -----
+    Both runs go to the compiled loop of `prr.kernel`, loaded when the dashboard is
+    made (or the plain loop where numba is missing); a step takes about 0.1 s, most
+    of it drawing the figure (`benchmarks/bench_dashboards.py`).
     """
 
     def __init__(self, t_end=25.0, dpi=72):
@@ -385,14 +404,21 @@ class TrackingDashboard:
                               description=LABELS["ppr"], tooltip=LABELS["ppr"], style=style),
         }
         self.label = w.HTML()
+        self.status = w.HTML()
         self.image = w.Image(format="png")
+        self.busy = False
+        self._title = None
         for s in self.sliders.values():
             s.observe(self._changed, names="value")
         rows = [w.HBox([self.sliders[k] for k in ("nu", "delta", "kappa")]),
                 w.HBox([self.sliders[k] for k in ("damping", "omega_c", "ppr")])]
-        self.widget = w.VBox(rows + [self.label, self.image])
+        self.widget = w.VBox(rows + [self.label, self.status, self.image, w.HTML(BUSY_STYLE)])
         self.figure = plots.TrackingDashboardFigure(params.ACTUATORS.tau_max, dpi=int(dpi))
         self.runs = {}
+        try:
+            kernel.load()                 # compile, or read the cache, now: not at the first step
+        except ImportError:
+            pass                          # no numba: the plain loop, slower
         self.update()
 
     def _changed(self, change):
@@ -447,10 +473,9 @@ class TrackingDashboard:
         pd_gains = tuning.pd_gains(nus, delta)
         bench = hardware.Bench.paper(encoder=params.Encoder(ppr=int(ppr)),
                                            viscous=tuple(damping * self._inertia))
-        # Side by side on two cores: PR+G, the slower, here, PD+G in a worker process.
-        pr, pd = experiments.run(bench, [bench.pr(gains=pr_gains), bench.pd(omega_c, gains=pd_gains)],
-                                self.t_end, workers=2)
-        return {"pd": pd, "pr": pr}
+        # Compiled (prr.kernel, loaded by __init__), a few milliseconds each.
+        return {"pd": experiments.run(bench, bench.pd(omega_c, gains=pd_gains), self.t_end),
+                "pr": experiments.run(bench, bench.pr(gains=pr_gains), self.t_end)}
 
     def update(self, **settings):
         """Simulate for the slider values (or the given ones) and redraw in place.
@@ -467,11 +492,19 @@ class TrackingDashboard:
             says why).
         """
         values = {**self.settings(), **settings}
+        self._busy(True)
         try:
             runs = self.simulate(**values)
         except (ValueError, DivergenceError) as err:
-            self.label.value = f"<span style='color:#b00'>{err}</span>"
+            kept = (f" The figure and the figures of merit are still those of {self._title}."
+                    if self._title else "")
+            self.status.value = (f"<span class='prr-error' style='color:#b00'>No result for these "
+                                 f"settings: {html.escape(str(err))}.{kept}</span>")
+            self._busy(False, keep_status=True)
             return None
+        except BaseException:
+            self._busy(False)
+            raise
         self.runs = runs
         lines = []
         for kind, name in (("pd", "PD+G"), ("pr", "PR+G")):
@@ -487,7 +520,21 @@ class TrackingDashboard:
         self.image.value = self.figure.update(runs["pd"], runs["pr"], title)
         alt = f"Tracking errors and torques of PD+G and PR+G on both joints for {title}"
         self.label.value = label + f"<span class='prr-figure-alt' hidden>{alt}</span>"
+        self._title = title
+        self._busy(False)
         return runs
+
+    def _busy(self, on, keep_status=False):
+        """Show (or clear) the busy state: the figure dimmed and "computing..." above it.
+        Each change goes to the page at once, while the kernel computes."""
+        self.busy = on
+        if on:
+            self.image.add_class("prr-busy")
+            self.status.value = "<span class='prr-computing'>computing...</span>"
+        else:
+            self.image.remove_class("prr-busy")
+            if not keep_status:
+                self.status.value = ""
 
     def _ipython_display_(self):
         display(self.widget)
