@@ -766,13 +766,15 @@ class TrackingDashboardFigure:
         for artist in self._animated:
             artist.set_animated(True)
         self._background = None
+        self._backgrounds = {}             # axes limits -> their picture, the last 16
 
     def update(self, pd, pr, title):
         """Show the runs `pd` and `pr` (`prr.simulate.SimulationResult`); return PNG bytes.
 
-        The axes keep their limits while the data fit in them and fill a third of them;
-        then only the lines and the title are redrawn over the saved background (half
-        the time of a full redraw, which happens when the limits change).
+        The axes keep their limits while the data fit in them and fill a third of them
+        (new limits are rounded to 1, 1.5, 2, 3, 4, 5, 6, 8 times a power of ten);
+        then only the lines and the title are drawn over the saved picture of the axes
+        (half the time of a full redraw, done for limits not among the last 16 seen).
 
         Parameters
         ----------
@@ -808,24 +810,41 @@ class TrackingDashboardFigure:
                 changed = True
         self.title.set_text(title)
         canvas = self.figure.canvas
+        key = tuple(ax.get_ylim() for ax in self.axes.flat) + (self.axes[0, 0].get_xlim(),)
+        if changed and key in self._backgrounds:      # limits seen before: their picture
+            self._backgrounds[key] = self._background = self._backgrounds.pop(key)
+            changed = False
         if changed:                        # the axes themselves change: draw all, keep them
             canvas.draw()
-            self._background = canvas.copy_from_bbox(self.figure.bbox)
-        else:
-            canvas.restore_region(self._background)
+            self._background = self._backgrounds[key] = canvas.copy_from_bbox(self.figure.bbox)
+            if len(self._backgrounds) > 16:
+                del self._backgrounds[next(iter(self._backgrounds))]
+        canvas.restore_region(self._background)
         for artist in self._animated:
             self.figure.draw_artist(artist)
         return _encode_png(canvas)
 
 
+_NICE = (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
+
+
+def _nice(x):
+    """The smallest of 1, 1.5, 2, 3, 4, 5, 6, 8 times a power of ten that is >= x > 0."""
+    scale = 10.0 ** np.floor(np.log10(x))
+    return next(n * scale for n in _NICE if n * scale >= x * (1 - 1e-12))
+
+
 def _steady_limits(lo, hi, current):
     """Limits holding [lo, hi]: `current` while they hold it and it fills a third of
-    them, else [lo, hi] with a margin of 10 % on each side (room for the next step)."""
+    them, else each end rounded outwards to a value of `_nice` with a 5 % margin (so that
+    limits repeat from one step to the next)."""
     a, b = current
     if a <= lo and hi <= b and hi - lo >= (b - a) / 3:
         return current
-    margin = 0.1 * (hi - lo) if hi > lo else max(abs(hi), 1e-9)
-    return lo - margin, hi + margin
+    size = max(hi - lo, abs(hi), abs(lo), 1e-9)
+    lo, hi = lo - 0.05 * size, hi + 0.05 * size
+    return (-_nice(-lo) if lo < 0 else 0.0 if lo == 0 else _nice(lo) / 10,
+            _nice(hi) if hi > 0 else 0.0 if hi == 0 else -_nice(-hi) / 10)
 
 
 def _encode_png(canvas):
