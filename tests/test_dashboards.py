@@ -59,3 +59,22 @@ def test_tracking_dashboard_follows_its_sliders():
     for name, run in (("PD+G", pd), ("PR+G", pr)):
         peak = 1e3 * run.peak_error()
         assert f"{name}: peak |e| = {peak[0]:.3f}, {peak[1]:.3f} mrad" in result["label"]
+
+
+def test_tracking_dashboard_keeps_its_figure_on_invalid_sliders_in_a_kernel():
+    result = run_in_kernel(
+        "from prr import widgets\nd = widgets.tracking_dashboard(t_end=2.0)\nd",
+        "states = []\n"
+        "d.status.observe(lambda change: states.append(change['new']), names='value')\n"
+        "d.sliders['delta'].value = 1.0\nimage, label = d.image.value, d.label.value",
+        "d.sliders['kappa'].value = 0.0",                 # with delta = 1: no real triple root
+        "import json\nprint(json.dumps({'status': d.status.value, 'states': states, 'busy': d.busy,"
+        " 'same': (d.image.value, d.label.value) == (image, label),"
+        " 'classes': list(d.image._dom_classes)}))",
+    )
+    assert result["same"] and not result["busy"] and result["classes"] == []
+    assert "No result for these settings: kappa must be" in result["status"]
+    assert "still those of nu = 50, delta = 1, kappa = 196" in result["status"]
+    # Each step showed "computing..." first: delta = 1 (valid) then kappa = 0 (invalid).
+    computing = "<span class='prr-computing'>computing...</span>"
+    assert result["states"][0] == computing and result["states"].count(computing) == 2
