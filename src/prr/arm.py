@@ -27,7 +27,8 @@ import numpy as np
 from . import params as _params
 from . import validate
 
-__all__ = ["TwoLinkArm", "lagrangian_model", "SCALAR", "ARRAY", "kernel_math", "mass_entries",
+__all__ = ["TwoLinkArm", "lagrangian_model", "SCALAR", "ARRAY", "kernel_math", "batch_constants",
+           "mass_entries",
            "mass_times", "gravity", "coriolis_times", "inverse_dynamics", "accelerations"]
 
 # IK tolerance on |cos q2| - 1: rounding in x^2 + y^2 at the workspace boundary.
@@ -47,6 +48,7 @@ class TwoLinkArm:
     I1, I2      0.0045, 0.00171 kg m^2  inertia of each link about its centre of mass
     g           9.81 m/s^2              gravity, along -y
     d1, d2      0, 0 N m s/rad          viscous friction D (default, see Notes)
+    J1, J2      0, 0 kg m^2             reflected rotor inertia (default, see Notes)
     ==========  ======================  ==============================================
 
     Parameters
@@ -57,12 +59,16 @@ class TwoLinkArm:
         Gravitational acceleration in m/s^2, >= 0; default `prr.params.GRAVITY`.
     D : sequence of 2 float
         Diagonal of the viscous friction matrix D in N m s/rad, >= 0.
+    rotor : sequence of 2 float
+        Rotor inertia of each joint's motor reflected through its gear box, N^2 J_m in
+        kg m^2, >= 0 (`prr.motor`); it adds to the diagonal of M(q) only (a rotor on
+        the base, and a rotor of motor 2 whose own rotation with link 1 is neglected).
 
     Raises
     ------
     ValueError
         If a mass, length or inertia of `params` is not > 0, l1, l2 or g is negative, or
-        `D` is not two values >= 0.
+        `D` or `rotor` is not two values >= 0.
 
     See Also
     --------
@@ -74,6 +80,11 @@ class TwoLinkArm:
     g m^2 is a misprint, see `prr.params`). Assumptions: rigid links moving in the
     vertical plane, point-free joints, no motor or gear inertia (not stated in the paper),
     exact parameters.
+
+    The reflected rotor inertia (J1, J2) adds J1 to M11 and J2 to M22. It is folded into
+    the constants: J1 into a, and J2 as a sixth constant c + J2 (M22), present only when
+    J2 > 0, so that an arm without rotors has exactly the five constants and numbers
+    of before, bit for bit.
 
     The paper calls D "unknown" and gives no value. The default D = 0 is the frictionless
     arm: (a) it is the only value that is not invented, (b) it makes energy conservation a
@@ -99,6 +110,7 @@ class TwoLinkArm:
     params: _params.ArmParameters = _params.TABLE1
     g: float = _params.GRAVITY
     D: tuple = (0.0, 0.0)
+    rotor: tuple = (0.0, 0.0)
     _k: tuple = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -109,13 +121,15 @@ class TwoLinkArm:
             validate.nonnegative(name, getattr(p, name))
         validate.nonnegative("g", self.g)
         object.__setattr__(self, "D", validate.joint_pair("D", self.D, validate.nonnegative))
-        object.__setattr__(self, "_k", _constants(p, float(self.g)))
+        object.__setattr__(self, "rotor", validate.joint_pair("rotor", self.rotor, validate.nonnegative))
+        object.__setattr__(self, "_k", _constants(p, float(self.g), self.rotor))
 
     # ----------------------------------------------------------------- helpers
     @property
     def constants(self):
         """(a, b, c, g1, g2): M = [[a + 2b cos q2, c + b cos q2], [., c]], h = b sin q2,
-        G = (g1 sin q1 + g2 sin(q1 + q2), g2 sin(q1 + q2))."""
+        G = (g1 sin q1 + g2 sin(q1 + q2), g2 sin(q1 + q2)); a includes the rotor
+        inertia J1, and a sixth constant c + J2 (M22) follows when J2 > 0."""
         return self._k
 
     @property
@@ -408,7 +422,7 @@ class TwoLinkArm:
         kinetic_energy, energy
         """
         q = validate.joint_array("q", q)
-        _, _, _, g1, g2 = self._k
+        g1, g2 = self._k[3], self._k[4]
         return g1 * (1 - np.cos(q[..., 0])) + g2 * (1 - np.cos(q[..., 0] + q[..., 1]))
 
     def energy(self, q, dq):
@@ -584,11 +598,14 @@ class TwoLinkArm:
         return np.stack([q1, q2], -1)
 
 
-def _constants(p, g):
+def _constants(p, g, rotor=(0.0, 0.0)):
     a = p.m1 * p.l1**2 + p.m2 * (p.L1**2 + p.l2**2) + p.I1 + p.I2
     b = p.m2 * p.L1 * p.l2
     c = p.m2 * p.l2**2 + p.I2
-    return (a, b, c, (p.m1 * p.l1 + p.m2 * p.L1) * g, p.m2 * p.l2 * g)
+    if rotor[0]:
+        a = a + rotor[0]            # M11 only
+    k = (a, b, c, (p.m1 * p.l1 + p.m2 * p.L1) * g, p.m2 * p.l2 * g)
+    return k + (c + rotor[1],) if rotor[1] else k
 
 
 SCALAR = SimpleNamespace(sin=math.sin, cos=math.cos, sqrt=math.sqrt, atan2=math.atan2, round=round)
@@ -596,6 +613,34 @@ SCALAR = SimpleNamespace(sin=math.sin, cos=math.cos, sqrt=math.sqrt, atan2=math.
 
 ARRAY = SimpleNamespace(sin=np.sin, cos=np.cos, sqrt=np.sqrt, atan2=np.arctan2, round=np.round)
 """The same functions on numpy arrays: a vectorized batch, or an array of samples."""
+
+
+def batch_constants(arms):
+    """The constants of several arms as a tuple of arrays, one entry per arm.
+
+    Arms without a rotor J2 carry five constants, arms with one six
+    (`TwoLinkArm.constants`); mixed, every arm gets the sixth (its M22 = c + J2).
+
+    Parameters
+    ----------
+    arms : sequence of TwoLinkArm
+        At least one arm.
+
+    Returns
+    -------
+    tuple of ndarray
+        Five or six arrays of shape (len(arms),).
+
+    Examples
+    --------
+    >>> k = batch_constants([TwoLinkArm(), TwoLinkArm(rotor=(0.0, 1e-3))])
+    >>> len(k), [round(float(x), 6) for x in k[5]]
+    (6, [0.002248, 0.003248])
+    """
+    ks = [a.constants for a in arms]
+    if any(len(k) == 6 for k in ks):
+        ks = [k if len(k) == 6 else k + (k[2],) for k in ks]
+    return tuple(np.array([k[i] for k in ks]) for i in range(len(ks[0])))
 
 
 def kernel_math(batch):
@@ -619,8 +664,8 @@ def mass_entries(k, q2, m=SCALAR):
 
     Parameters
     ----------
-    k : tuple of 5 float
-        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    k : tuple of 5 or 6 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2[, c + J2]): a, b, c in kg m^2, g1, g2 in N m.
     q2 : float or ndarray
         Elbow angle in rad (M depends on q2 only).
     m : types.SimpleNamespace
@@ -635,9 +680,9 @@ def mass_entries(k, q2, m=SCALAR):
     --------
     mass_times, TwoLinkArm.M
     """
-    a, b, c, _, _ = k
+    a, b, c = k[0], k[1], k[2]
     b2 = b * m.cos(q2)
-    return a + 2 * b2, c + b2, c
+    return a + 2 * b2, c + b2, (c if len(k) == 5 else k[5])
 
 
 def mass_times(k, q2, v1, v2, m=SCALAR):
@@ -645,8 +690,8 @@ def mass_times(k, q2, v1, v2, m=SCALAR):
 
     Parameters
     ----------
-    k : tuple of 5 float
-        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    k : tuple of 5 or 6 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2[, c + J2]): a, b, c in kg m^2, g1, g2 in N m.
     q2 : float or ndarray
         Elbow angle in rad.
     v1, v2 : float or ndarray
@@ -678,8 +723,8 @@ def gravity(k, q1, q2, m=SCALAR):
 
     Parameters
     ----------
-    k : tuple of 5 float
-        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    k : tuple of 5 or 6 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2[, c + J2]): a, b, c in kg m^2, g1, g2 in N m.
     q1, q2 : float or ndarray
         Joint angles in rad.
     m : types.SimpleNamespace
@@ -694,7 +739,7 @@ def gravity(k, q1, q2, m=SCALAR):
     --------
     TwoLinkArm.G, inverse_dynamics
     """
-    _, _, _, g1, g2 = k
+    g1, g2 = k[3], k[4]
     gs = g2 * m.sin(q1 + q2)
     return g1 * m.sin(q1) + gs, gs
 
@@ -707,8 +752,8 @@ def coriolis_times(k, q2, dq1, dq2, m=SCALAR):
 
     Parameters
     ----------
-    k : tuple of 5 float
-        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    k : tuple of 5 or 6 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2[, c + J2]): a, b, c in kg m^2, g1, g2 in N m.
     q2 : float or ndarray
         Elbow angle in rad.
     dq1, dq2 : float or ndarray
@@ -737,8 +782,8 @@ def inverse_dynamics(k, q1, q2, u1, u2, m=SCALAR):
 
     Parameters
     ----------
-    k : tuple of 5 float
-        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    k : tuple of 5 or 6 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2[, c + J2]): a, b, c in kg m^2, g1, g2 in N m.
     q1, q2 : float or ndarray
         Joint angles in rad.
     u1, u2 : float or ndarray
@@ -769,8 +814,8 @@ def accelerations(k, D, q1, q2, dq1, dq2, tau1, tau2, m=SCALAR):
 
     Parameters
     ----------
-    k : tuple of 5 float
-        `TwoLinkArm.constants` (a, b, c, g1, g2): a, b, c in kg m^2, g1, g2 in N m.
+    k : tuple of 5 or 6 float
+        `TwoLinkArm.constants` (a, b, c, g1, g2[, c + J2]): a, b, c in kg m^2, g1, g2 in N m.
     D : sequence of 2 float or None
         Viscous friction diagonal (d1, d2) in N m s/rad; None for D = 0.
     q1, q2 : float or ndarray

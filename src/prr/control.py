@@ -45,7 +45,7 @@ import math
 import numpy as np
 
 from . import params, tuning, validate
-from .arm import TwoLinkArm, inverse_dynamics, kernel_math
+from .arm import TwoLinkArm, batch_constants, inverse_dynamics, kernel_math
 from .trajectory import PaperTrajectory
 
 __all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients",
@@ -247,12 +247,12 @@ class Controller:
             batch = _batch_size(batch, len(models), "model")
         self.batch = batch
         self.model = models if len(models) > 1 else models[0]
-        ks = np.array([m.constants for m in models])       # (runs, 5)
+        ks = batch_constants(models)                        # 5 (or 6) arrays of (runs,)
         self._m = kernel_math(batch)
         if batch is None:
-            self._k = tuple(float(v) for v in ks[0])
+            self._k = tuple(float(v[0]) for v in ks)
         else:
-            self._k = tuple(np.broadcast_to(ks[:, i], (batch,)).copy() for i in range(5))
+            self._k = tuple(np.broadcast_to(v, (batch,)).copy() for v in ks)
         self.reference = (_default_reference(self.sample_time, 25.0) if reference is None
                           else reference)
         if not hasattr(self.reference, "at"):

@@ -37,7 +37,7 @@ import sys
 import numpy as np
 
 from . import params, tuning, validate
-from .arm import TwoLinkArm, accelerations, inverse_dynamics, kernel_math
+from .arm import TwoLinkArm, accelerations, batch_constants, inverse_dynamics, kernel_math
 from .control import Controller
 from .dde import solve_dde
 from .trajectory import PaperTrajectory
@@ -181,7 +181,7 @@ def _plant_constants(plant, batch):
     if len(plants) == 1:
         D = plants[0].D
         return plants[0], plants[0].constants, None if D == (0.0, 0.0) else D
-    k = tuple(np.array([p.constants[i] for p in plants]) for i in range(5))
+    k = batch_constants(plants)
     D = tuple(np.array([p.D[i] for p in plants]) for i in range(2))
     return plants, k, D
 
