@@ -18,7 +18,7 @@ LAYERS = [
     ("leaves", {"params", "validate", "progressbar", "tables", "pages"}),
     ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
     ("analysis", {"regions", "decay", "crossing"}),
-    ("robot", {"arm", "arm_checks", "trajectory", "bounds"}),
+    ("robot", {"arm", "arm_checks", "trajectory", "bounds", "motor"}),
     ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
     ("experiments", {"experiments"}),

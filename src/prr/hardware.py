@@ -14,7 +14,11 @@ Effects, each off by default (`Bench()` is the ideal bench of `prr.simulate`):
 * the delays T1, T2 of (39) rounded to whole samples (`prr.decay.delay_rounding` reports
   the rounding);
 * viscous and Coulomb friction in the plant (`Friction`; the paper gives no values, see
-  `BENCH_FRICTION`).
+  `BENCH_FRICTION`);
+* the DC gear motors and their PWM drive (`prr.motor.MotorModel`, off by default and in
+  `Bench.paper()`): the voltage drive replaces the torque seam, its back-EMF damping
+  joins the friction seam and the reflected rotor inertia the plant (`Bench.seams`
+  then also returns ``plant``).
 
 References
 ----------
@@ -35,6 +39,7 @@ import numpy as np
 from . import params, validate
 from .arm import ARRAY, SCALAR, TwoLinkArm, mass_times
 from .control import PDG, PRG
+from .motor import EmfTap, MotorModel
 from .trajectory import PAPER_DURATION, PaperTrajectory
 
 __all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "quantize",
@@ -315,6 +320,11 @@ class Bench:
         PR+G reads its delays at whole samples (True) or interpolates (False).
     viscous, coulomb : tuple of 2 float
         Friction of the plant, N m s/rad and N m.
+    motor : prr.motor.MotorModel or None
+        The motor and driver model (None: the joints are torque sources). With a model,
+        the actuation seam is its `prr.motor.VoltageDrive` (after the torque clamp
+        `saturation` and the computation delay), the friction seam adds its back-EMF
+        damping, and `seams` returns the plant with its rotor inertia.
 
     `Bench.paper()` switches on what Section V describes, with the stated assumptions:
     the x4 encoder, noise of `BENCH_NOISE_COUNTS` counts, the motor limits, whole-sample
@@ -340,8 +350,11 @@ class Bench:
     round_delays: bool = False
     viscous: tuple = (0.0, 0.0)
     coulomb: tuple = (0.0, 0.0)
+    motor: object = None
 
     def __post_init__(self):
+        if self.motor is not None and not isinstance(self.motor, MotorModel):
+            raise ValueError(f"motor must be a prr.motor.MotorModel or None, got {self.motor!r}")
         if self.saturation is not None:
             object.__setattr__(self, "saturation", validate.joint_pair("saturation", self.saturation, validate.positive))
         validate.flag("round_delays", self.round_delays)
@@ -389,6 +402,10 @@ class Bench:
         dict
             ``measure`` an `EncoderReading`, ``actuate`` an `Actuator`, ``friction`` a
             `Friction`; each None where its effect is off. New objects at every call.
+            With a `motor` model: ``actuate`` its `prr.motor.VoltageDrive`, the
+            back-EMF damping added to the viscous friction, ``measure`` wrapped in a
+            `prr.motor.EmfTap` if the model compensates the back-EMF, and a fourth key
+            ``plant``, the arm with the reflected rotor inertia.
 
         See Also
         --------
@@ -398,9 +415,22 @@ class Bench:
                    if self.encoder is not None or self.noise else None)
         actuate = (Actuator(self.saturation, self.computation_delay)
                    if self.saturation is not None or self.computation_delay else None)
+        if self.motor is not None:
+            return self._motor_seams(measure)
         friction = (Friction(self.viscous, self.coulomb)
                     if any(self.viscous) or any(self.coulomb) else None)
         return {"measure": measure, "actuate": actuate, "friction": friction}
+
+    def _motor_seams(self, measure):
+        model = self.motor
+        drive = model.drive(self.saturation, self.computation_delay)
+        if model.compensation:
+            measure = EmfTap(drive, measure)
+        viscous = tuple(a + b for a, b in zip(self.viscous, model.viscous()))
+        friction = (Friction(viscous, self.coulomb)
+                    if any(viscous) or any(self.coulomb) else None)
+        return {"measure": measure, "actuate": drive, "friction": friction,
+                "plant": model.plant()}
 
     def pr(self, gains=None, **kwargs):
         """A `prr.control.PRG` reading its delays as this bench does.
