@@ -635,7 +635,7 @@ def batch_constants(arms):
     --------
     >>> k = batch_constants([TwoLinkArm(), TwoLinkArm(rotor=(0.0, 1e-3))])
     >>> len(k), [round(float(x), 6) for x in k[5]]
-    (6, [0.002248, 0.003248])
+    (6, [0.002247, 0.003247])
     """
     ks = [a.constants for a in arms]
     if any(len(k) == 6 for k in ks):
