@@ -37,7 +37,8 @@ from .trajectory import Rest
 __all__ = ["SETTINGS", "run", "comparison", "ComparisonClaims", "comparison_claims",
            "bench_effects", "effects_one_at_a_time", "largest_change", "mass_scaling",
            "encoder_sweep", "DampingDecay", "damping_decay", "free_swing", "ideal_runs",
-           "model_mismatch", "sampling_study"]
+           "model_mismatch", "sampling_study", "MotorDecay", "motor_decay", "MotorPower",
+           "motor_power"]
 
 SETTINGS = (("PD+G, wc = 300", "pd", 300.0), ("PD+G, wc = 100", "pd", 100.0),
             ("PD+G, no filter", "pd", None), ("PR+G", "pr", None))
@@ -587,3 +588,220 @@ def sampling_study(steps=(1e-3, 0.5e-3, 0.25e-3), t_end=25.0):
     steps = validate.positive("steps", steps)
     ideal = simulate_dde(t_end=t_end)
     return ideal, {float(h): simulate(PRG(sample_time=float(h)), t_end) for h in np.atleast_1d(steps)}
+
+
+# --- the motor and driver model (hardware chapter, "Motors and drivers") ---
+@dataclass(frozen=True)
+class MotorDecay:
+    """The free decay of the arm at rest under PR+G with the motor model.
+
+    Attributes
+    ----------
+    damping : ndarray, shape (2,)
+        c_i = d_i / (M_ii + N^2 J_m), the back-EMF damping as a rate, 1/s.
+    ratio : ndarray, shape (2,)
+        M_ii / (M_ii + N^2 J_m): the factor by which the unmodelled rotor scales the
+        gains kP, kR in each joint's error dynamics.
+    t : ndarray, shape (n,)
+        Times, s.
+    e : ndarray, shape (n, 2)
+        The error of the run, rad.
+    simulated : ndarray, shape (2,)
+        Decay rates fitted to the run (`prr.decay.envelope_decay_rate`), 1/s.
+    predicted : ndarray, shape (2,)
+        Decay rate of each joint's sampled loop e'' + c e' = ratio (-kP e + kR e(t - T))
+        (`prr.decay.sampled_decay_rate`, delays interpolated), 1/s.
+    continuous : ndarray, shape (2,)
+        The same loop in continuous time (`prr.decay.achieved_decay_rate`), 1/s.
+    sigma : ndarray, shape (2,)
+        sigma* of the design (22), 1/s.
+    """
+
+    damping: np.ndarray
+    ratio: np.ndarray
+    t: np.ndarray
+    e: np.ndarray
+    simulated: np.ndarray
+    predicted: np.ndarray
+    continuous: np.ndarray
+    sigma: np.ndarray
+
+
+def motor_decay(model=None, e0=0.01, t_end=3.0):
+    """The arm hanging at rest, started `e0` off on both joints, under PR+G (paper's
+    gains, delays interpolated) on the otherwise ideal bench with the motor model: the
+    decay rate the back-EMF damping and the rotor inertia give, beside sigma*.
+
+    Parameters
+    ----------
+    model : prr.motor.MotorModel, optional
+        Default ``MotorModel(pwm=False)``: the duty quantization would end the decay at
+        one voltage step, so it is off for measuring a rate.
+    e0 : float
+        The initial error of both joints, rad, > 0.
+    t_end : float
+        Length of the run in s, > 0.
+
+    Returns
+    -------
+    MotorDecay
+
+    Raises
+    ------
+    ValueError
+        If `model` is not a `prr.motor.MotorModel`, or `e0` or `t_end` is not > 0.
+
+    See Also
+    --------
+    damping_decay : the same against the idealized damping M(q) diag(c) dq.
+
+    Examples
+    --------
+    >>> d = motor_decay(t_end=1.0)
+    >>> bool(np.all(d.simulated < 0.5 * d.sigma))
+    True
+    """
+    from .motor import MotorModel       # robot layer; imported here to keep the top light
+
+    model = MotorModel(pwm=False) if model is None else validate.instance("model", model, MotorModel)
+    e0 = float(validate.positive("e0", e0))
+    t_end = float(validate.positive("t_end", t_end))
+    g = tuning.paper_pr_gains()
+    bench = Bench(motor=model)
+    one = run(bench, PRG(delay_mode="linear", reference=Rest()), t_end, q0=(e0, e0))
+    M = TwoLinkArm().M([0.0, 0.0])
+    J = np.array(model.plant().rotor)
+    Mii = np.diag(M) + J
+    ratio = np.diag(M) / Mii
+    c = np.array(model.viscous()) / Mii
+    sim = np.array([decay.envelope_decay_rate(one.t, one.e[:, j]) for j in range(2)])
+    pred = np.array([decay.sampled_decay_rate(ratio[j] * g.kP[j], ratio[j] * g.kR[j], g.T[j], c[j],
+                                              params.SAMPLE_TIME, "linear") for j in range(2)])
+    cont = np.array([decay.achieved_decay_rate(ratio[j] * g.kP[j], ratio[j] * g.kR[j], g.T[j], c[j])
+                     for j in range(2)])
+    return MotorDecay(c, ratio, one.t, one.e, sim, pred, cont, np.array(g.sigma, dtype=float))
+
+
+@dataclass(frozen=True)
+class MotorPower:
+    """Electrical energy of PD+G and PR+G runs on the paper's bench with the motor model,
+    over noise seeds.
+
+    Attributes
+    ----------
+    labels : tuple of str
+        The controllers, ("PD+G, wc = 300", "PR+G").
+    seeds : ndarray, shape (s,)
+        The noise seeds.
+    energy : dict
+        ``{"electrical", "drawn", "copper", "mechanical"}``: arrays of shape (s, 2, 2),
+        seed x controller x joint, J (`prr.motor.Power.energy`).
+    example : dict
+        ``{label: prr.motor.Power}`` of the first seed.
+    runs : dict
+        ``{label: prr.simulate.SimulationResult}`` of the first seed.
+    """
+
+    labels: tuple
+    seeds: np.ndarray
+    energy: dict
+    example: dict
+    runs: dict
+
+    def interval(self, name="electrical", level=0.9):
+        """Median and central interval over seeds of an energy summed over both joints.
+
+        Parameters
+        ----------
+        name : {"electrical", "drawn", "copper", "mechanical"}
+            Which energy.
+        level : float
+            Coverage of the interval, in (0, 1); default 90 %.
+
+        Returns
+        -------
+        ndarray, shape (2, 3)
+            Per controller: (low, median, high) in J.
+
+        Raises
+        ------
+        ValueError
+            If `name` is not an energy or `level` is not in (0, 1).
+        """
+        validate.choice("name", name, tuple(self.energy))
+        level = float(validate.positive("level", level))
+        if not level < 1:
+            raise ValueError(f"level must lie in (0, 1), got {level!r}")
+        total = self.energy[name].sum(axis=2)                    # (s, controllers)
+        lo, hi = 50 * (1 - level), 50 * (1 + level)
+        return np.percentile(total, [lo, 50, hi], axis=0).T
+
+    def verdict(self, name="electrical"):
+        """"confirmed" if PR+G's 90 % interval lies wholly below PD+G's, "contradicted"
+        if wholly above, else "not decided by this bench".
+
+        Parameters
+        ----------
+        name : str
+            Which energy (see `interval`).
+
+        Returns
+        -------
+        str
+        """
+        (pd_lo, _, pd_hi), (pr_lo, _, pr_hi) = self.interval(name)
+        if pr_hi < pd_lo:
+            return "confirmed"
+        if pr_lo > pd_hi:
+            return "contradicted"
+        return "not decided by this bench"
+
+
+def motor_power(seeds=range(20), t_end=25.0, model=None):
+    """PD+G (omega_c = 300) and PR+G on `Bench.paper()` with the motor model, one run of
+    each per noise seed, and their electrical energies (`prr.motor.electrical_power`).
+
+    Parameters
+    ----------
+    seeds : sequence of int
+        Noise seeds, >= 0; default 20 of them.
+    t_end : float
+        Length of each run in s.
+    model : prr.motor.MotorModel, optional
+        Default ``MotorModel()`` (every part on, no back-EMF compensation).
+
+    Returns
+    -------
+    MotorPower
+
+    Raises
+    ------
+    ValueError
+        If `seeds` is empty or holds a negative or non-integer seed, or `model` is not a
+        `prr.motor.MotorModel`.
+
+    Examples
+    --------
+    >>> p = motor_power(seeds=(0,), t_end=2.0)
+    >>> p.energy["copper"].shape
+    (1, 2, 2)
+    """
+    from .motor import MotorModel, electrical_power
+
+    model = MotorModel() if model is None else validate.instance("model", model, MotorModel)
+    seeds = [validate.integer("seed", s, low=0) for s in seeds]
+    if not seeds:
+        raise ValueError("seeds must hold at least one seed")
+    labels = ("PD+G, wc = 300", "PR+G")
+    energy = {k: [] for k in ("electrical", "drawn", "copper", "mechanical")}
+    example, runs = {}, {}
+    for s in seeds:
+        bench = Bench.paper(motor=model, seed=s)
+        pair = run(bench, [bench.pd(300.0), bench.pr()], t_end)
+        powers = [electrical_power(r, model.motors) for r in pair]
+        for k in energy:
+            energy[k].append([p.energy[k] for p in powers])
+        if not example:
+            example, runs = dict(zip(labels, powers)), dict(zip(labels, pair))
+    return MotorPower(labels, np.array(seeds), {k: np.array(v) for k, v in energy.items()},
+                      example, runs)
