@@ -74,6 +74,84 @@ def test_encoder_alone_costs_pr_more_peak_error_than_pd_on_joint_1(bench_effects
     assert s[BENCH_PR]["peak_error"][0] > s[BENCH_PD]["peak_error"][0]
 
 
+# hardware.md, "Motors and drivers"
+
+@pytest.fixture(scope="module")
+def motor_decay():
+    return experiments.motor_decay()
+
+
+@pytest.fixture(scope="module")
+def motor_power():
+    return experiments.motor_power()
+
+
+def _motor_rest():
+    from prr import motor
+    M = np.diag(TwoLinkArm().M([0.0, 0.0]))
+    J = np.array([m.reflected_inertia for m in motor.PAPER_MOTORS])
+    return motor, M, J
+
+
+def test_paper_torque_limits_are_45_and_3_kg_cm_and_a_37d_motor_stalls_at_a_fifth():
+    motor, _, _ = _motor_rest()
+    assert params.ACTUATORS.tau_max[0] / motor.KG_CM == pytest.approx(45.0, abs=0.05)
+    assert params.ACTUATORS.tau_max[1] / motor.KG_CM == pytest.approx(3.0, abs=0.005)
+    assert 0.15 < motor.POLOLU_37D_24V.stall_torque / params.ACTUATORS.tau_max[0] < 0.25
+
+
+def test_electrical_time_constants_are_about_a_tenth_of_a_sample_or_less():
+    motor, _, _ = _motor_rest()
+    assert max(m.time_constant for m in motor.PAPER_MOTORS) < 0.12 * TS
+
+
+def test_back_emf_supplies_under_a_tenth_of_the_design_damping(assumption_gains):
+    motor, _, _ = _motor_rest()
+    c = motor.damping_rates()
+    assert np.all(c < 0.1 * np.asarray(assumption_gains.damping))
+    q_ref = PaperTrajectory().joint(np.arange(0.0, 25.0, 0.01))[0]
+    assert np.all(motor.damping_rates(q=q_ref) < 0.1 * np.asarray(assumption_gains.damping))
+
+
+def test_design_damping_would_need_motors_over_ten_times_slower(assumption_gains):
+    motor, M, J = _motor_rest()
+    for j, m in enumerate(motor.PAPER_MOTORS):
+        needed = m.stall_torque / (assumption_gains.damping[j] * (M[j] + J[j]))
+        assert m.no_load_speed / needed > 10
+
+
+def test_rotor_of_joint_2_adds_over_40_percent_to_M22_and_of_joint_1_under_2():
+    _, M, J = _motor_rest()
+    assert J[1] / M[1] > 0.4 and J[0] / M[0] < 0.02
+
+
+def test_motor_model_loop_decays_at_under_a_tenth_of_sigma_star(motor_decay):
+    d = motor_decay
+    assert np.all(d.simulated < 0.1 * d.sigma) and np.all(d.simulated < 10.0)
+    np.testing.assert_allclose(d.predicted, d.simulated, rtol=0.15)
+
+
+def test_pr_takes_less_electrical_energy_than_pd_over_20_seeds(motor_power):
+    p = motor_power
+    assert len(p.seeds) >= 20
+    assert p.verdict("electrical") == "confirmed"
+    iv = p.interval("electrical")
+    assert iv[0, 1] / iv[1, 1] > 2
+
+
+def test_electrical_energy_is_almost_all_copper_loss(motor_power):
+    share = motor_power.energy["copper"].sum(2) / motor_power.energy["electrical"].sum(2)
+    assert np.all(share > 0.99)
+
+
+def test_without_encoder_and_noise_both_take_the_same_energy():
+    from prr import motor
+    quiet = hardware.Bench(motor=motor.MotorModel())
+    runs = experiments.run(quiet, [quiet.pd(300.0), quiet.pr()])
+    e = [motor.electrical_power(r).energy["electrical"].sum() for r in runs]
+    assert e[0] == pytest.approx(e[1], rel=0.01)
+
+
 # comparison.md, "The paper's claims, checked"
 
 def test_pd_with_wc_100_has_a_smaller_isi_than_pr_on_both_joints(bench_claims):
