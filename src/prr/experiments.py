@@ -9,7 +9,9 @@ omega_c = 300, 100 and no filter; PR+G) over the paper's 25 s scenario, and
 The sweeps of the chapters on the bench: `effects_one_at_a_time` (each effect of
 `bench_effects` alone) with `largest_change`; `mass_scaling` (a wrong model);
 `encoder_sweep` (the encoder's resolution); `damping_decay` (the free decay of the arm
-at rest against the plant's damping).
+at rest against the plant's damping); `motor_decay` and `motor_power` (the motor and
+driver model of `prr.motor`: the decay rate it gives, and the electrical energy of PD+G
+and PR+G over noise seeds).
 
 References
 ----------
