@@ -180,3 +180,14 @@ def test_other_bad_inputs_are_rejected_by_name():
         VoltageDrive(PAPER_MOTORS, delay=2)
     with pytest.raises(ValueError, match="drive"):
         motor.EmfTap(None)
+
+
+def test_an_arm_without_rotors_keeps_its_five_constants_bit_for_bit():
+    plain, zero = TwoLinkArm(), TwoLinkArm(rotor=(0.0, 0.0))
+    assert len(plain.constants) == 5 and zero.constants == plain.constants
+    p, g = params.TABLE1, params.GRAVITY
+    a = p.m1 * p.l1**2 + p.m2 * (p.L1**2 + p.l2**2) + p.I1 + p.I2
+    assert plain.constants[0] == a                       # no + 0.0, no reordering
+    only1 = TwoLinkArm(rotor=(1e-3, 0.0))
+    assert len(only1.constants) == 5 and only1.constants[0] == a + 1e-3
+    assert len(TwoLinkArm(rotor=(0.0, 1e-3)).constants) == 6
