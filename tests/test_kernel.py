@@ -17,6 +17,7 @@ from prr import experiments, hardware, kernel, params, simulate as sim, tuning
 from prr.arm import TwoLinkArm
 from prr.control import PDG, PRG
 from prr.simulate import DivergenceError, simulate
+from prr.motor import MotorModel
 from prr.trajectory import PaperTrajectory, Rest
 
 FIELDS = ("t", "q", "dq", "q_ref", "e", "tau", "tau_cmd", "q_measured", "x", "y", "x_ref", "y_ref")
@@ -256,3 +257,32 @@ def test_unsupported_names_what_is_missing():
     assert "ends at 25 s" in kernel.unsupported(PRG(), arm, None, None, None, 25002)
     assert "single" in kernel.unsupported(PRG.stack([PRG(), PRG()]), arm, None, None, None, 10)
     assert "plant" in kernel.unsupported(PRG(), "arm", None, None, None, 10)
+
+
+MOTORS = {
+    "motor": MotorModel(),
+    "motor, compensation": MotorModel(compensation=True),
+    "motor, no PWM, no supply limit": MotorModel(pwm=False, voltage_limit=False),
+    "motor, no rotor": MotorModel(rotor=False),
+}
+
+
+@pytest.mark.parametrize("model", MOTORS, ids=list(MOTORS))
+@pytest.mark.parametrize("kind", ["pd", "pr"])
+def test_the_motor_drive_and_rotor_are_covered_bit_for_bit(model, kind):
+    b = hardware.Bench.paper(motor=MOTORS[model], computation_delay=1 if "PWM" in model else 0)
+    seams = b.seams()
+    assert kernel.unsupported(PRG(), seams["plant"], seams["measure"], seams["actuate"],
+                              seams["friction"], 3001) is None
+    c = b.pd(300.0) if kind == "pd" else b.pr()
+    plain = experiments.run(b, c, 3.0, engine="python")
+    assert_same(plain, experiments.run(b, c, 3.0, engine="compiled"))
+    assert not np.array_equal(plain.tau, plain.tau_cmd)          # the drive changed the torque
+
+
+def test_a_tap_of_another_drive_runs_the_plain_loop():
+    b = hardware.Bench.paper(motor=MotorModel(compensation=True))
+    seams = b.seams()
+    other = MotorModel(compensation=True).drive()
+    reason = kernel.unsupported(PRG(), seams["plant"], seams["measure"], other, None, 10)
+    assert "EmfTap of another drive" in reason

@@ -6,10 +6,12 @@ in one function numba compiles: per sample t_k, the measurement (the `EncoderRea
 noise, pre-drawn by `EncoderReading.noise_table` with the same Generator calls, then the
 encoder quantization), the controller's update (PD+G (36) with the dirty derivative of
 e or of q by Tustin, backward Euler or no filter; PR+G (38) with its two delay lines,
-linear or round), the actuation (`Actuator`: computation delay, saturation), the
-record, and the RK4 substeps of the plant (26) with its viscous D and the `Friction`
-seam (viscous plus smoothed Coulomb), torque (11) from the controller's model. The
-reference is the controller's `prr.trajectory.SampledReference` table (or `Rest`).
+linear or round), the actuation (`Actuator`: computation delay, saturation; or the
+motor drive `prr.motor.VoltageDrive`: volts, back-EMF compensation through an
+`EmfTap`, supply limit, PWM step), the record, and the RK4 substeps of the plant (26)
+with its viscous D, its reflected rotor inertia and the `Friction` seam (viscous plus
+smoothed Coulomb), torque (11) from the controller's model. The reference is the
+controller's `prr.trajectory.SampledReference` table (or `Rest`).
 
 Anything else (another reference, a table on another grid or shorter than the run,
 `LoopDamping`, custom callables, subclasses, batch controllers) is not covered:
@@ -42,7 +44,7 @@ plain loop leaves them in their state after the last sample).
 References
 ----------
 Eqs (11), (26), (36), (38) and Section V of "Proportional Retarded Control of Robot
-Manipulators".
+Manipulators"; `prr.motor` for the drive.
 """
 from collections import namedtuple
 import math
@@ -52,6 +54,7 @@ import numpy as np
 from .arm import TwoLinkArm
 from .control import PDG, PRG
 from .hardware import Actuator, EncoderReading, Friction
+from .motor import EmfTap, VoltageDrive
 from .trajectory import Rest, SampledReference
 
 __all__ = ["unsupported", "run", "load", "loaded", "CHUNK"]
@@ -63,10 +66,11 @@ _PD, _PR = 0, 1
 
 Setup = namedtuple("Setup", [
     "K", "Ts", "substeps", "q_max", "dq_max",
-    # plant (26): TwoLinkArm.constants, its viscous D, its link lengths
-    "a", "b", "c", "g1", "g2", "has_D", "d1", "d2", "L_1", "L_2",
+    # plant (26): TwoLinkArm.constants (M22 = c, or c + J2 with a rotor), its viscous D,
+    # its link lengths
+    "a", "b", "c", "m22", "g1", "g2", "has_D", "d1", "d2", "L_1", "L_2",
     # the controller's model, for the torque (11)
-    "ma", "mb", "mc", "mg1", "mg2",
+    "ma", "mb", "mc", "mm22", "mg1", "mg2",
     # controller: kind, kP, and kD (PD+G) or kR (PR+G)
     "kind", "kP1", "kP2", "k1", "k2",
     # PD+G's dirty derivative
@@ -77,6 +81,10 @@ Setup = namedtuple("Setup", [
     "has_noise", "resolution",
     # actuation: computation delay, saturation
     "delay", "saturate", "tau1", "tau2",
+    # the motor drive (prr.motor.VoltageDrive): volts per N m, N m per volt, supply,
+    # PWM step, back-EMF compensation (volts per radian of measured motion a sample)
+    "drive", "gv1", "gv2", "kv1", "kv2", "vlimit", "V1", "V2", "pwm", "step1", "step2",
+    "compensate", "ev1", "ev2",
     # friction seam: viscous, Coulomb, smoothing
     "has_friction", "fd1", "fd2", "fc1", "fc2", "fv",
 ])
@@ -141,7 +149,7 @@ def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
         tau1 = tau1 - (s.fd1 * dq1 + s.fc1 * math.tanh(dq1 / s.fv))
         tau2 = tau2 - (s.fd2 * dq2 + s.fc2 * math.tanh(dq2 / s.fv))
     b2 = s.b * math.cos(q2)
-    m11, m12, m22 = s.a + 2 * b2, s.c + b2, s.c
+    m11, m12, m22 = s.a + 2 * b2, s.c + b2, s.m22
     h = s.b * math.sin(q2)
     cq1, cq2 = -h * (2 * dq1 + dq2) * dq2, h * dq1 * dq1
     gs = s.g2 * math.sin(q1 + q2)
@@ -156,7 +164,7 @@ def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
 def _torque(s, q1, q2, u1, u2):
     # prr.arm.inverse_dynamics with the controller's model: M(q) u + G(q), eq (11).
     b2 = s.mb * math.cos(q2)
-    m11, m12, m22 = s.ma + 2 * b2, s.mc + b2, s.mc
+    m11, m12, m22 = s.ma + 2 * b2, s.mc + b2, s.mm22
     t1, t2 = m11 * u1 + m12 * u2, m12 * u1 + m22 * u2
     gs = s.mg2 * math.sin(q1 + q2)
     return t1 + (s.mg1 * math.sin(q1) + gs), t2 + gs
@@ -165,8 +173,8 @@ def _torque(s, q1, q2, u1, u2):
 def _loop(s, k0, k1, ref, noise, state, count, buf1, buf2, rec):
     """Samples k0 ... k1 - 1 of the loop; returns -1, or the sample after which the
     state left its bounds. `state` and `count` carry the loop from chunk to chunk."""
-    q1, q2, dq1, dq2, p1, p2, v1, v2, w1, w2 = state[0:10]
-    started, k, pending = count[0], count[1], count[2]
+    q1, q2, dq1, dq2, p1, p2, v1, v2, w1, w2, pm1, pm2 = state[0:12]
+    started, k, pending, measured = count[0], count[1], count[2], count[3]
     h = s.Ts / s.substeps
     h2, h6 = h / 2, h / 6
     r = s.resolution
@@ -212,6 +220,18 @@ def _loop(s, k0, k1, ref, noise, state, count, buf1, buf2, rec):
         if s.saturate:
             a1 = s.tau1 if a1 > s.tau1 else -s.tau1 if a1 < -s.tau1 else a1
             a2 = s.tau2 if a2 > s.tau2 else -s.tau2 if a2 < -s.tau2 else a2
+        if s.drive:     # the motor drive: volts, back-EMF compensation, supply, PWM, torque
+            e1, e2 = s.gv1 * a1, s.gv2 * a2
+            if s.compensate and measured:
+                e1 = e1 + s.ev1 * (m1 - pm1)
+                e2 = e2 + s.ev2 * (m2 - pm2)
+            if s.vlimit:
+                e1 = s.V1 if e1 > s.V1 else -s.V1 if e1 < -s.V1 else e1
+                e2 = s.V2 if e2 > s.V2 else -s.V2 if e2 < -s.V2 else e2
+            if s.pwm:
+                e1, e2 = np.floor(e1 / s.step1 + 0.5) * s.step1, np.floor(e2 / s.step2 + 0.5) * s.step2
+            a1, a2 = s.kv1 * e1, s.kv2 * e2
+        pm1, pm2, measured = m1, m2, 1
         row = rec[step]
         row[0], row[1], row[2], row[3], row[4] = q1, q2, dq1, dq2, m1
         row[5], row[6], row[7], row[8], row[9] = m2, c1, c2, a1, a2
@@ -239,7 +259,8 @@ def _loop(s, k0, k1, ref, noise, state, count, buf1, buf2, rec):
             return step
     state[0], state[1], state[2], state[3], state[4] = q1, q2, dq1, dq2, p1
     state[5], state[6], state[7], state[8], state[9] = p2, v1, v2, w1, w2
-    count[0], count[1], count[2] = started, k, pending
+    state[10], state[11] = pm1, pm2
+    count[0], count[1], count[2], count[3] = started, k, pending, measured
     return -1
 
 
@@ -255,7 +276,9 @@ def unsupported(controller, plant, measure, actuate, friction, samples):
     plant : object
         Covered: a `prr.arm.TwoLinkArm`.
     measure, actuate, friction : object or None
-        Covered: None, a `prr.hardware.EncoderReading`, `Actuator`, `Friction`.
+        Covered: None, a `prr.hardware.EncoderReading` (or a `prr.motor.EmfTap` of one,
+        or of None, informing `actuate`), a `prr.hardware.Actuator` or
+        `prr.motor.VoltageDrive`, a `prr.hardware.Friction`.
     samples : int
         Samples of the run, t_end / Ts + 1.
 
@@ -284,10 +307,16 @@ def unsupported(controller, plant, measure, actuate, friction, samples):
         return f"the reference is a {type(ref).__name__}, not a prr.trajectory.SampledReference"
     if type(plant) is not TwoLinkArm:
         return "the plant is not a prr.arm.TwoLinkArm"
-    for name, seam, kind in (("measure", measure, EncoderReading), ("actuate", actuate, Actuator),
-                             ("friction", friction, Friction)):
-        if seam is not None and type(seam) is not kind:
-            return f"{name} is a {type(seam).__name__}, not a prr.hardware.{kind.__name__}"
+    if type(measure) is EmfTap:
+        if measure.drive is not actuate:
+            return "measure is a prr.motor.EmfTap of another drive than actuate"
+        measure = measure.measure
+    for name, seam, kinds in (("measure", measure, (EncoderReading,)),
+                              ("actuate", actuate, (Actuator, VoltageDrive)),
+                              ("friction", friction, (Friction,))):
+        if seam is not None and type(seam) not in kinds:
+            return (f"{name} is a {type(seam).__name__}, not a "
+                    + " or ".join(f"{k.__module__}.{k.__name__}" for k in kinds))
     return None
 
 
@@ -338,10 +367,11 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     """
     s = _setup(controller, samples, substeps, plant, measure, actuate, friction, q_max, dq_max)
     ref = _table(controller.reference, samples)
-    noise = measure.noise_table(samples) if s.has_noise else np.zeros((0, 2))
-    state = np.zeros(10)
+    reading = measure.measure if type(measure) is EmfTap else measure
+    noise = reading.noise_table(samples) if s.has_noise else np.zeros((0, 2))
+    state = np.zeros(12)
     state[0:4] = q0[0], q0[1], dq0[0], dq0[1]
-    count = np.zeros(3, dtype=np.int64)
+    count = np.zeros(4, dtype=np.int64)
     buf1, buf2 = np.zeros(max(s.L1, 1)), np.zeros(max(s.L2, 1))
     rec = np.empty((samples, 12))
     diverged = None
@@ -354,9 +384,15 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     return rec, diverged
 
 
+def _constants(k):
+    """(a, b, c, M22, g1, g2) from `prr.arm.TwoLinkArm.constants` (5, or 6 with a rotor)."""
+    k = tuple(map(float, k))
+    return k[0], k[1], k[2], (k[2] if len(k) == 5 else k[5]), k[3], k[4]
+
+
 def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_max, dq_max):
-    a, b, c, g1, g2 = map(float, plant.constants)
-    ma, mb, mc, mg1, mg2 = map(float, controller._k)
+    a, b, c, m22, g1, g2 = _constants(plant.constants)
+    ma, mb, mc, mm22, mg1, mg2 = _constants(controller._k)
     kP1, kP2 = map(float, controller._kP)
     alpha = beta = 0.0
     of_q = 0
@@ -372,6 +408,17 @@ def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_m
         n1, a1, b1, L1 = int(line1._n), float(line1._a), float(line1._b), int(line1.length)
         n2, a2, b2, L2 = int(line2._n), float(line2._a), float(line2._b), int(line2.length)
     D = tuple(map(float, plant.D))
+    tap = type(measure) is EmfTap
+    measure = measure.measure if tap else measure
+    drive = type(actuate) is VoltageDrive
+    if drive:
+        (gv1, gv2), (kv1, kv2) = map(float, actuate._g), map(float, actuate._k)
+        (V1, V2), (step1, step2) = map(float, actuate._v), map(float, actuate._step)
+        ev1, ev2 = map(float, actuate._e)
+        vlimit, pwm, compensate = int(actuate.voltage_limit), int(actuate.pwm), int(tap and actuate.compensation)
+    else:
+        gv1 = gv2 = kv1 = kv2 = V1 = V2 = step1 = step2 = ev1 = ev2 = 0.0
+        vlimit = pwm = compensate = 0
     encoder = measure is not None and measure.encoder is not None
     noisy = measure is not None and bool(measure.noise)
     saturate = actuate is not None and actuate.tau_max is not None
@@ -380,13 +427,14 @@ def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_m
     fc1, fc2 = map(float, friction.coulomb) if friction is not None else (0.0, 0.0)
     return Setup(
         int(samples - 1), float(controller.sample_time), int(substeps), float(q_max), float(dq_max),
-        a, b, c, g1, g2, int(D != (0.0, 0.0)), D[0], D[1],
+        a, b, c, m22, g1, g2, int(D != (0.0, 0.0)), D[0], D[1],
         float(plant.params.L1), float(plant.params.L2),
-        ma, mb, mc, mg1, mg2,
+        ma, mb, mc, mm22, mg1, mg2,
         kind, kP1, kP2, k1, k2,
         alpha, beta, of_q,
         n1, a1, b1, L1, n2, a2, b2, L2,
         int(noisy), float(measure.encoder.resolution) if encoder else 0.0,
         int(actuate.delay) if actuate is not None else 0, int(saturate), tau1, tau2,
+        int(drive), gv1, gv2, kv1, kv2, vlimit, V1, V2, pwm, step1, step2, compensate, ev1, ev2,
         int(friction is not None), fd1, fd2, fc1, fc2,
         float(friction.smoothing) if friction is not None else 1.0)
