@@ -286,3 +286,13 @@ def test_a_tap_of_another_drive_runs_the_plain_loop():
     other = MotorModel(compensation=True).drive()
     reason = kernel.unsupported(PRG(), seams["plant"], seams["measure"], other, None, 10)
     assert "EmfTap of another drive" in reason
+
+
+def test_the_reference_columns_are_the_exact_reference_and_its_path():
+    run = simulate(PRG(), 25.0, engine="compiled")
+    q_ref = PaperTrajectory().joint(run.t)[0]        # what the result held before the table
+    assert run.q_ref.tobytes() == q_ref.tobytes()
+    p = TwoLinkArm().forward_kinematics(q_ref)
+    assert run.x_ref.tobytes() == p[:, 0].tobytes() and run.y_ref.tobytes() == p[:, 1].tobytes()
+    run.x_ref[:] = 0.0                                # a result's arrays are its own
+    assert simulate(PRG(), 1.0, engine="compiled").x_ref[0] == p[0, 0]

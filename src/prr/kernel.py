@@ -18,25 +18,34 @@ Anything else (another reference, a table on another grid or shorter than the ru
 `unsupported` says why, and `prr.simulate.simulate` then runs its plain loop, the
 readable reference. The tests compare the two bit for bit: the same IEEE operations in
 the same order (numba contracts no multiply-add and reorders nothing without fastmath,
-which is off), and sin, cos, tanh from the same C library as Python's math.
+which is off), and sin, cos, tanh from the same C library as Python's math (LLVM joins
+the sin and cos of one angle into one call of the library's sincos, which gives the same
+bits in glibc). One thing differs where numpy's sin and cos are not the C library's (a
+SIMD build of numpy): the end effector x, y, which the kernel computes per sample with
+the C library and the plain loop afterwards with numpy, to the last bit, 1e-16 m; the
+state, the torques and everything fed back are the same bits whatever numpy does.
 
-Why numba, measured here (2 shared cores, Python 3.11, one 25 s run of `Bench.paper()`,
-25,000 samples): the plain loop takes 0.22 s (PD+G) and 0.25 s (PR+G), and it is already
-the fast way to write it in Python (a loop calling numpy per step takes seconds; the
-loop is sequential, so numpy cannot vectorize it); this kernel takes about 2 ms,
-a hundred times less, which is what makes a dashboard live and a sweep of thousands of
-runs cheap. numba compiles the Python source itself at run time, so the plain loop and
+Why numba, measured here (2 cores shared with other work, Python 3.11, glibc 2.36, one
+25 s run of `Bench.paper()`, 25,001 samples): the plain loop takes 0.22 s (PD+G) and
+0.25 s (PR+G) on an idle core, and it is already the fast way to write it in Python (a
+loop calling numpy per step takes seconds; the loop is sequential, so numpy cannot
+vectorize it); the kernel takes 6-7 ms of CPU for the loop with every bench effect on
+(3 ms without friction: the loop waits on its 20 sines and cosines and, with friction,
+8 hyperbolic tangents per sample, one after another), 7-9 ms for the whole `simulate`
+call, thirty to fifty times less, which is what makes a dashboard live and a sweep of
+thousands of runs cheap. numba compiles the Python source itself, so the plain loop and
 its twin read alike, and it needs no C compiler or build step at install (Cython or a
 C extension would); it is a wheel on PyPI for the pinned numpy and Python. The price
-is the first call: compiling takes a few seconds (`benchmarks/bench_kernel.py` prints
-it), so the compiled code is kept in numba's on-disk cache (``cache=True``): in
-``__pycache__`` beside this file (ignored by git), or where the package directory is
-read-only in the user's cache directory (or ``NUMBA_CACHE_DIR``); where no directory
-is writable it compiles in memory once per process. Loading it from the cache takes a
-fraction of a second, with importing numba.
+is the first call: compiling takes about 4 s (`benchmarks/bench_kernel.py` prints it),
+so the compiled code is kept in numba's on-disk cache (``cache=True``, keyed by the
+source's content): in ``__pycache__`` beside this file (ignored by git), or where the
+package directory is read-only in the user's cache directory (or ``NUMBA_CACHE_DIR``);
+where no directory is writable it compiles in memory once per process. From the cache,
+a fresh process loads it in 0.6-0.9 s (importing numba and building its type tables),
+which is why `prr.simulate` loads the kernel only once it pays (`AUTO_COMPILE_AFTER`).
 
 Ctrl-C: compiled code does not look at signals, so a run goes in chunks of `CHUNK`
-samples (a few milliseconds each) and Python handles a pending Ctrl-C between chunks.
+samples (about 25 ms each) and Python handles a pending Ctrl-C between chunks.
 
 After a compiled run the controller and the seams are as `simulate` reset them (the
 plain loop leaves them in their state after the last sample).
@@ -60,7 +69,7 @@ from .trajectory import Rest, SampledReference
 __all__ = ["unsupported", "run", "load", "loaded", "CHUNK"]
 
 CHUNK = 100_000
-"""Samples per call of the compiled loop (about 10 ms): Ctrl-C is handled between calls."""
+"""Samples per call of the compiled loop (about 25 ms): Ctrl-C is handled between calls."""
 
 _PD, _PR = 0, 1
 
