@@ -132,8 +132,8 @@ def test_auto_runs_the_plain_loop_until_the_kernel_pays(monkeypatch):
     monkeypatch.setattr(sim, "_PLAIN_SAMPLES", [0])
     b = hardware.Bench.paper()
     seams = b.seams()
-    runs = [simulate(b.pd(300.0), 25.0, **seams) for _ in range(5)]
-    assert len(calls) == 2 and kernel.loaded()    # 3 x 25,001 samples plain, then compiled
+    runs = [simulate(b.pd(300.0), 25.0, **seams) for _ in range(6)]
+    assert len(calls) == 2 and kernel.loaded()    # 4 x 25,001 samples plain, then compiled
     for one in runs[1:]:
         assert_same(runs[0], one)                 # the same noise again: seeded, reset
     simulate(b.pd(300.0), 0.1, **seams)

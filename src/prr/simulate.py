@@ -280,12 +280,14 @@ ENGINES = ("auto", "python", "compiled")
 the plain loop), "python" (the plain loop, the readable reference), "compiled"."""
 
 
-AUTO_COMPILE_AFTER = 100_000
+AUTO_COMPILE_AFTER = 120_000
 """engine="auto" runs the plain loop until this process has simulated this many samples
-with it (four 25 s runs, about a second), then the compiled kernel: loading the kernel
-costs about that (importing numba and reading its cache), so a process that runs a few
-scenarios does not pay it. The results are the same bit for bit either way. Once the
-kernel is loaded (`prr.kernel.load`, as a dashboard does up front), "auto" uses it."""
+with it (more than four 25 s runs, about a second), then the compiled kernel: loading
+the kernel costs about that (0.6-0.9 s to import numba and read its cache), so a
+process that runs a few scenarios (the four settings of Section V's comparison) does
+not pay it, and one that runs many pays it once, at most twice what it would have
+cost had it known in advance. The results are the same bit for bit either way. Once
+the kernel is loaded (`prr.kernel.load`, as a dashboard does up front), "auto" uses it."""
 
 _PLAIN_SAMPLES = [0]
 
