@@ -296,3 +296,12 @@ def test_the_reference_columns_are_the_exact_reference_and_its_path():
     assert run.x_ref.tobytes() == p[:, 0].tobytes() and run.y_ref.tobytes() == p[:, 1].tobytes()
     run.x_ref[:] = 0.0                                # a result's arrays are its own
     assert simulate(PRG(), 1.0, engine="compiled").x_ref[0] == p[0, 0]
+
+
+def test_every_configuration_runs_one_compiled_version():
+    # One set of argument types (C-ordered arrays, read-only noise, scalars of fixed
+    # types): numba compiles, and caches, the loop once, not once per configuration.
+    for b in (hardware.Bench(), hardware.Bench.paper(), hardware.Bench.paper(motor=MotorModel())):
+        for c in (b.pd(), b.pd(None, derivative="q"), b.pr(), PRG(reference=Rest())):
+            simulate(c, 0.1, engine="compiled", **b.seams())
+    assert len(kernel.load().signatures) == 1

@@ -73,6 +73,9 @@ CHUNK = 100_000
 
 _PD, _PR = 0, 1
 
+_NO_NOISE = np.zeros((0, 2))
+_NO_NOISE.setflags(write=False)
+
 Setup = namedtuple("Setup", [
     "K", "Ts", "substeps", "q_max", "dq_max",
     # plant (26): TwoLinkArm.constants (M22 = c, or c + J2 with a rotor), its viscous D,
@@ -333,8 +336,10 @@ def _table(reference, samples):
     """The reference as one array (samples, 6): q1*, q2*, dq1*, dq2*, ddq1*, ddq2*."""
     if type(reference) is Rest:
         return np.zeros((samples, 6))
-    return np.concatenate([reference.q[:samples], reference.dq[:samples], reference.ddq[:samples]],
-                          axis=1)
+    # C order, as every argument of the loop always has (one compiled version, rows read
+    # whole); the table's columns come in Fortran order.
+    return np.ascontiguousarray(np.concatenate(
+        [reference.q[:samples], reference.dq[:samples], reference.ddq[:samples]], axis=1))
 
 
 def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, friction, q_max, dq_max):
@@ -377,7 +382,7 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     s = _setup(controller, samples, substeps, plant, measure, actuate, friction, q_max, dq_max)
     ref = _table(controller.reference, samples)
     reading = measure.measure if type(measure) is EmfTap else measure
-    noise = reading.noise_table(samples) if s.has_noise else np.zeros((0, 2))
+    noise = reading.noise_table(samples) if s.has_noise else _NO_NOISE     # read-only either way
     state = np.zeros(12)
     state[0:4] = q0[0], q0[1], dq0[0], dq0[1]
     count = np.zeros(4, dtype=np.int64)
