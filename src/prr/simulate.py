@@ -368,7 +368,7 @@ def _cartesian_reference(reference, plant, q_ref):
 
 def _reference(reference, t):
     n = len(t)
-    if isinstance(reference, SampledReference) and n <= len(reference.t) and np.array_equal(
+    if type(reference) is SampledReference and n <= len(reference.t) and np.array_equal(
             reference.t[:n], t):
         return reference.q[:n].copy()         # the table holds q*(t) on this grid
     if hasattr(reference, "joint"):
