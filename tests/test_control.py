@@ -200,3 +200,25 @@ def test_settings_describe_the_controller():
 def test_bad_input_raises(build, match):
     with pytest.raises(ValueError, match=match):
         build()
+
+
+def test_printed_sign_of_38_feeds_back_plus_kR():
+    pr16, pr38 = PRG(), PRG(sign="(38)")
+    e = 1e-3
+    # one update with an error of e and a delay line holding e: u differs by 2 kR e
+    tau16 = np.array(pr16.update(0.0, (-e, -e)))
+    tau38 = np.array(pr38.update(0.0, (-e, -e)))
+    assert not np.allclose(tau16, tau38)
+    assert pr38.settings()["sign"] == "(38)" and pr16.settings()["sign"] == "(16)"
+
+
+def test_printed_sign_diverges_in_simulation():
+    from prr.simulate import DivergenceError, simulate
+    with pytest.raises(DivergenceError) as info:
+        simulate(PRG(sign="(38)"), 10.0)
+    assert 4.0 < info.value.t < 6.0
+
+
+def test_unknown_sign_is_refused():
+    with pytest.raises(ValueError, match="sign"):
+        PRG(sign="+")

@@ -247,3 +247,60 @@ def test_crossing_curves_put_a_root_on_the_axis():
     assert np.all(np.isnan(T[kR > kP]))
     from prr import plots
     assert plots.crossing_curves(curves, kP, (PR.kR[0], PR.T[0])).axes
+
+
+# --- the PD+G loop's own poles and decay rates (issue 12, item 7) ------------------------
+@pytest.mark.parametrize("joint", [0, 1])
+@pytest.mark.parametrize("omega_c", [300.0, 100.0, None])
+def test_sampled_pd_poles_agree_with_the_state_recursion(joint, omega_c):
+    # Independent method: the 4-state recursion (e, de, e_(k-1), x_(k-1)) of the held
+    # double integrator and the controller's own filter coefficients.
+    from scipy.linalg import expm
+    from prr.control import dirty_derivative_coefficients
+    loop, Ts = Loop.pd(joint, omega_c), 1e-3
+    alpha, beta = dirty_derivative_coefficients(omega_c, Ts)
+    F = expm(np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]]) * Ts)
+    Ad, Bd = F[:2, :2], F[:2, 2]
+    # x_k = alpha x_(k-1) + beta (e_k - e_(k-1)); w_k = -kP e_k - kD x_k
+    x_row = np.array([beta, 0.0, -beta, alpha])
+    w_row = -loop.kP * np.array([1.0, 0, 0, 0]) - loop.kD * x_row
+    A = np.zeros((4, 4))
+    A[:2] = np.outer(Bd, w_row)
+    A[:2, :2] += Ad
+    A[2, 0] = 1.0
+    A[3] = x_row
+    eig = np.linalg.eigvals(A)
+    z = frequency.sampled_closed_loop_poles(loop, Ts)
+    assert np.abs(eig).max() == pytest.approx(np.abs(z).max(), rel=1e-9)
+    assert np.sort_complex(eig[np.abs(eig) > 1e-9]) == pytest.approx(np.sort_complex(z[np.abs(z) > 1e-9]), abs=1e-9)
+
+
+def test_continuous_pd_poles_with_and_without_filter():
+    p300 = frequency.closed_loop_poles(Loop.pd(0, 300.0))
+    assert p300 == pytest.approx([-48.96 + 36.25j, -48.96 - 36.25j, -202.07], abs=0.01)
+    p100 = frequency.closed_loop_poles(Loop.pd(0, 100.0))
+    assert p100 == pytest.approx([-32.73 + 78.54j, -32.73 - 78.54j, -34.53], abs=0.01)
+    assert frequency.closed_loop_poles(Loop.pd(1, None)) == pytest.approx([-31.5 + 32.14j, -31.5 - 32.14j], abs=0.01)
+
+
+def test_sampled_pd_poles_tend_to_the_continuous_ones():
+    # ln(z) / Ts -> s as Ts -> 0, with an error O(Ts) (the hold's half-sample lag).
+    loop = Loop.pd(0, 300.0)
+    exact = np.sort_complex(frequency.closed_loop_poles(loop))
+    for Ts, tol in ((1e-4, 2.0), (1e-5, 0.2)):
+        s = np.log(frequency.sampled_closed_loop_poles(loop, Ts).astype(complex)) / Ts
+        assert np.sort_complex(s) == pytest.approx(exact, abs=tol)
+
+
+def test_loop_decay_rate_of_both_controllers():
+    assert frequency.loop_decay_rate(Loop.pd(0, 300.0)) == pytest.approx(48.96, abs=0.01)
+    assert frequency.loop_decay_rate(Loop.pd(0, None)) == pytest.approx(35.0, abs=1e-9)
+    assert frequency.loop_decay_rate(Loop.pr(0)) == pytest.approx(4.673, abs=1e-3)
+    assert frequency.loop_decay_rate(Loop.pr(0), 1e-3) == pytest.approx(3.93, abs=0.01)
+
+
+def test_poles_refuse_a_pr_loop():
+    with pytest.raises(ValueError, match="PD"):
+        frequency.closed_loop_poles(Loop.pr(0))
+    with pytest.raises(ValueError, match="PD"):
+        frequency.sampled_closed_loop_poles(Loop.pr(0))

@@ -8,7 +8,10 @@ with the model M, G of the *controller* (a `prr.arm.TwoLinkArm` that may differ 
 plant), and
 
     PD+G (36):  u = ddq* + kP e + kD de_hat,   de_hat = G_f(s) e  (after (28)),
-    PR+G (38):  u = ddq* + kP e - kR e(t - T),         e = q* - q  (7)
+    PR+G (16):  u = ddq* + kP e - kR e(t - T),         e = q* - q  (7)
+
+(38) prints +kR (q*(t - T) - q(t - T)), the opposite sign to (16); with it the loop is
+unstable, and ``PRG(sign="(38)")`` is there to show it.
 
 where G_f(s) = omega_c s / (s + omega_c) is the dirty derivative of Section V: the paper
 estimates the derivative of the error e by differentiation and the filter (after (28)).
@@ -49,7 +52,7 @@ from .arm import TwoLinkArm, inverse_dynamics, kernel_math
 from .trajectory import PaperTrajectory
 
 __all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients",
-           "MAX_DELAY_SAMPLES", "DERIVATIVES"]
+           "MAX_DELAY_SAMPLES", "DERIVATIVES", "SIGNS"]
 
 
 
@@ -360,6 +363,9 @@ def _split(v, batch):
 DERIVATIVES = ("error", "q")
 """What PD+G differentiates: the error e (the paper's, after (28)) or the measured q."""
 
+SIGNS = ("(16)", "(38)")
+"""The sign of PR+G's retarded term: -kR e(t - T) as in (16), or +kR e(t - T) as (38) prints."""
+
 
 class PDG(Controller):
     """PD+G (29)/(36) with a dirty derivative of the error e (or of the measured q).
@@ -483,12 +489,16 @@ class PRG(Controller):
         How a delay that is not a whole number of samples is read (see the module notes).
     sample_time, model, reference
         See `Controller`.
+    sign : {"(16)", "(38)"}
+        The sign of the retarded term: "(16)" (default) feeds back -kR e(t - T) as (16)
+        does; "(38)" the +kR e(t - T) that (38) prints, which makes the loop unstable
+        (`prr.quasipoly.QuasiPolynomial.pr` with kR negated has roots to the right).
 
     Raises
     ------
     ValueError
         If a gain or delay is negative, not finite or not of shape (2,) or (2, N), if
-        batch sizes differ, if `delay_mode` is unknown, or as `Controller` raises.
+        batch sizes differ, if `delay_mode` or `sign` is unknown, or as `Controller` raises.
 
     See Also
     --------
@@ -506,8 +516,9 @@ class PRG(Controller):
     name = "PR+G"
 
     def __init__(self, gains=None, delay_mode="linear", sample_time=params.SAMPLE_TIME,
-                 model=None, reference=None):
+                 model=None, reference=None, sign="(16)"):
         gains = tuning.paper_pr_gains() if gains is None else validate.instance("gains", gains, tuning.PRGains)
+        self.sign = validate.choice("sign", sign, SIGNS)
         kP, batch = _joint_gains("kP", gains.kP, None)
         kR, batch = _joint_gains("kR", gains.kR, batch)
         T, batch = _joint_gains("T", gains.T, batch)
@@ -515,6 +526,8 @@ class PRG(Controller):
             batch = _batch_size(batch, len(model), "model")
         super().__init__(sample_time, model, reference, batch)
         self.gains, self.delay_mode = gains, delay_mode
+        if self.sign == "(38)":          # the printed sign: +kR e(t - T)
+            kR = -kR
         self._kP, self._kR = _split(kP, self.batch), _split(kR, self.batch)
         T1, T2 = _split(T, self.batch)
         self.delay_lines = (DelayLine(T1, self.sample_time, delay_mode),
@@ -537,15 +550,18 @@ class PRG(Controller):
     def settings(self):
         return super().settings() | {
             "kP": np.asarray(self.gains.kP).tolist(), "kR": np.asarray(self.gains.kR).tolist(),
-            "T": np.asarray(self.gains.T).tolist(), "delay_mode": self.delay_mode}
+            "T": np.asarray(self.gains.T).tolist(), "delay_mode": self.delay_mode, "sign": self.sign}
 
     @classmethod
     def _stack(cls, cs):
         if len({c.delay_mode for c in cs}) > 1:
             raise ValueError("controllers must share one delay_mode")
+        if len({c.sign for c in cs}) > 1:
+            raise ValueError("controllers must share one sign")
         g = [c.gains for c in cs]
         def stack(name):
             return np.stack([np.broadcast_to(np.asarray(getattr(x, name), float), (2,)) for x in g], 1)
 
         gains = tuning.PRGains(stack("sigma"), stack("T"), stack("kP"), stack("kR"), stack("damping"))
-        return cls(gains, cs[0].delay_mode, cs[0].sample_time, [c.model for c in cs], cs[0].reference)
+        return cls(gains, cs[0].delay_mode, cs[0].sample_time, [c.model for c in cs], cs[0].reference,
+                   cs[0].sign)

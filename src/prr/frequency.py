@@ -46,14 +46,14 @@ import math
 import numpy as np
 from scipy import signal
 
-from . import params, tuning, validate
+from . import decay, params, tuning, validate
 from .arm import ARRAY, TwoLinkArm, mass_entries
 from .control import DelayLine, dirty_derivative_coefficients
 
 __all__ = ["Loop", "paper_loops", "controller", "plant_model", "noise_response",
            "torque_psd", "noise_psd", "mass_moments", "linear_noise_run", "plateau", "comb",
-           "noise_gain_ratio", "peak_frequency", "closed_loop_poles", "required_loop_gain",
-           "welch_band", "with_gain", "knee_frequency"]
+           "noise_gain_ratio", "peak_frequency", "closed_loop_poles", "sampled_closed_loop_poles",
+           "loop_decay_rate", "required_loop_gain", "welch_band", "with_gain", "knee_frequency"]
 
 
 @dataclass(frozen=True)
@@ -564,32 +564,144 @@ def peak_frequency(loop, f_min=10.0, f_max=None, points=4000, **kwargs):
 
 
 def closed_loop_poles(loop, loop_gain=1.0):
-    """Poles of the continuous PD+G loop with a filter: roots of
-    s^3 + omega_c s^2 + g (kP + kD omega_c) s + g kP omega_c.
+    """Poles of the continuous PD+G error loop e'' = -g (kP e + kD G_f e'): the roots of
+    s^3 + omega_c s^2 + g (kP + kD omega_c) s + g kP omega_c, or of the ideal
+    s^2 + g kD s + g kP of (33) without a filter.
 
     Parameters
     ----------
     loop : Loop
-        A PD+G loop with a filter.
+        A PD+G loop, with a filter or without (``omega_c=None``).
     loop_gain : float
         g, > 0.
 
     Returns
     -------
-    ndarray of complex, shape (3,)
+    ndarray of complex, shape (3,) or (2,)
         By decreasing real part.
+
+    Raises
+    ------
+    ValueError
+        If `loop` is not a PD+G loop or `loop_gain` is not > 0.
+
+    See Also
+    --------
+    sampled_closed_loop_poles, loop_decay_rate
 
     Examples
     --------
     >>> p = closed_loop_poles(Loop.pd(0, 100.0))
     >>> [complex(round(x.real, 1), round(x.imag, 1)) for x in p[:2]]
     [(-32.7+78.5j), (-32.7-78.5j)]
+    >>> closed_loop_poles(Loop.pd(0, None)).real.tolist()      # -zeta omega_0 of (35)
+    [-35.0, -35.0]
     """
-    if loop.kind != "pd" or loop.omega_c is None:
-        raise ValueError("loop must be a PD+G loop with a filter")
-    w, g = loop.omega_c, float(validate.positive("loop_gain", loop_gain))
-    r = np.roots([1.0, w, g * (loop.kP + loop.kD * w), g * loop.kP * w])
+    if loop.kind != "pd":
+        raise ValueError("loop must be a PD+G loop")
+    g = float(validate.positive("loop_gain", loop_gain))
+    if loop.omega_c is None:
+        r = np.roots([1.0, g * loop.kD, g * loop.kP])
+    else:
+        w = loop.omega_c
+        r = np.roots([1.0, w, g * (loop.kP + loop.kD * w), g * loop.kP * w])
     return r[np.lexsort((-r.imag, -r.real))]
+
+
+def sampled_closed_loop_poles(loop, sample_time=params.SAMPLE_TIME, discretization="tustin"):
+    """Poles z of the sampled PD+G error loop: the double integrator held over each
+    sample (ZOH) and the dirty derivative of `prr.control.PDG`.
+
+    With P(z) = Ts^2 (z + 1) / (2 (z - 1)^2) and the filter
+    x_k = alpha x_(k-1) + beta (e_k - e_(k-1)), 1 + C(z) P(z) = 0 reads
+
+        2 (z - 1)^2 (z - alpha) + Ts^2 (z + 1) [kP (z - alpha) + kD beta (z - 1)] = 0;
+
+    without a filter alpha = 0, beta = 1 / Ts (the backward difference).
+
+    Parameters
+    ----------
+    loop : Loop
+        A PD+G loop, with a filter or without.
+    sample_time : float
+        Ts in s, > 0; default 1 ms.
+    discretization : {"tustin", "backward"}
+        Of the dirty derivative (`prr.control.dirty_derivative_coefficients`).
+
+    Returns
+    -------
+    ndarray of complex, shape (3,)
+        By decreasing modulus; the loop decays as max |z|^k = exp(-rate t) with
+        rate = -ln(max |z|) / Ts.
+
+    Raises
+    ------
+    ValueError
+        If `loop` is not a PD+G loop, or as `dirty_derivative_coefficients` raises.
+
+    See Also
+    --------
+    closed_loop_poles, loop_decay_rate
+
+    Examples
+    --------
+    >>> z = sampled_closed_loop_poles(Loop.pd(0, 300.0))
+    >>> round(-math.log(abs(z[0])) / 1e-3, 1)
+    51.5
+    """
+    if loop.kind != "pd":
+        raise ValueError("loop must be a PD+G loop")
+    Ts = float(validate.positive("sample_time", sample_time))
+    alpha, beta = dirty_derivative_coefficients(loop.omega_c, Ts, discretization)
+    left = 2 * np.polymul([1.0, -2.0, 1.0], [1.0, -alpha])
+    right = Ts**2 * np.polymul([1.0, 1.0], [loop.kP + loop.kD * beta, -loop.kP * alpha - loop.kD * beta])
+    r = np.roots(np.polyadd(left, right))
+    return r[np.lexsort((-r.imag, -np.abs(r)))]
+
+
+def loop_decay_rate(loop, sample_time=None, delay_mode="round", discretization="tustin"):
+    """Decay rate in 1/s of one joint's error loop on the exact model, PD+G or PR+G.
+
+    Continuous time (``sample_time=None``): minus the spectral abscissa, of
+    `closed_loop_poles` (PD+G) or of s^2 + kP - kR e^{-sT}, (17) without damping
+    (`prr.decay.achieved_decay_rate`). Sampled: -ln(max |z|) / Ts of
+    `sampled_closed_loop_poles` or `prr.decay.sampled_decay_rate`.
+
+    Parameters
+    ----------
+    loop : Loop
+    sample_time : float, optional
+        None (default) for continuous time, else Ts in s.
+    delay_mode : {"round", "linear"}
+        How the sampled PR+G reads its delay.
+    discretization : {"tustin", "backward"}
+        Of the sampled dirty derivative.
+
+    Returns
+    -------
+    float
+        Negative if the loop is unstable.
+
+    Raises
+    ------
+    ValueError
+        As the functions named above raise.
+
+    Examples
+    --------
+    >>> [round(loop_decay_rate(Loop.pd(0, w)), 2) for w in (300.0, 100.0, None)]
+    [48.96, 32.73, 35.0]
+    >>> round(loop_decay_rate(Loop.pr(0)), 2)
+    4.67
+    """
+    if loop.kind == "pr":
+        if sample_time is None:
+            return decay.achieved_decay_rate(loop.kP, loop.kR, loop.T)
+        return decay.sampled_decay_rate(loop.kP, loop.kR, loop.T, 0.0, sample_time, delay_mode)
+    if sample_time is None:
+        return float(-closed_loop_poles(loop).real.max())
+    z = sampled_closed_loop_poles(loop, sample_time, discretization)
+    return float(-math.log(np.abs(z).max()) / sample_time)
 
 
 def required_loop_gain(loop, target, g_max=200.0, **kwargs):
