@@ -59,3 +59,28 @@ def test_root_certificates_draws_each_disk_to_scale():
     assert len(circles) == 2 * len(split.values) == 6
     assert np.allclose(sorted(c.radius for c in circles[1::2]), sorted(split.radius))
     assert axes[0].get_xlim() == (-1.03, -0.97)
+
+
+def test_tracking_and_path_figures_draw_the_bench_run_beside_the_ideal_one():
+    from prr import experiments, hardware
+    ideal = experiments.ideal_runs(t_end=1.0)["PR+G"]
+    bench = experiments.run(hardware.Bench.paper(), hardware.Bench.paper().pr(), t_end=1.0)
+    fig = plots.joint_tracking(ideal, 2, bench=bench)
+    top_left, top_right, err_left, err_right = fig.axes
+    np.testing.assert_array_equal(err_right.lines[0].get_ydata(), 1e3 * bench.e[:, 1])
+    np.testing.assert_array_equal(top_left.lines[1].get_ydata(), ideal.q[:, 1])
+    path = plots.cartesian_path(ideal, magnify=200, bench=bench, bench_magnify=10)
+    left, right = path.axes
+    np.testing.assert_allclose(right.lines[2].get_xdata(), bench.x_ref + 10 * (bench.x - bench.x_ref))
+    assert len(plots.joint_tracking(ideal, 1).axes) == 2 and len(plots.cartesian_path(ideal).axes) == 1
+
+
+def test_arm_schematic_draws_the_links_of_table_1():
+    from prr import params
+    p = params.TABLE1
+    ax = plots.arm_schematic(p, q=(0.0, 0.0)).axes[0]
+    link1, link2 = ax.lines[2], ax.lines[3]
+    np.testing.assert_allclose(np.column_stack([link1.get_xdata(), link1.get_ydata()]), [[0, 0], [0, -p.L1]], atol=1e-15)
+    np.testing.assert_allclose(link2.get_ydata(), [-p.L1, -p.L1 - p.L2])
+    labels = {t.get_text() for t in ax.texts}
+    assert {"$L_1$", "$L_2$", "$l_1$", "$l_2$", "$q_1$", "$q_2$", "g"} <= labels

@@ -17,7 +17,7 @@ from PIL import Image
 __all__ = ["STYLE", "COLORS", "styled", "figure", "png", "write_atomically", "writable",
            "decay_envelope", "loop_responses",
            "workspace", "reference_trajectory", "joint_tracking", "tracking_errors",
-           "cartesian_path", "sampled_vs_continuous", "energy_drift"]
+           "cartesian_path", "arm_schematic", "sampled_vs_continuous", "energy_drift"]
 
 STYLE = {
     "figure.dpi": 110,
@@ -303,11 +303,24 @@ def reference_trajectory(t, q, dq, ddq, compare=None, compare_label="straight-li
     return fig
 
 
+def _tracking_panels(ax, err, run, joint, title=None):
+    j = joint - 1
+    ax.plot(run.t, run.q_ref[:, j], color=COLORS["ref"], lw=2.2, alpha=0.35,
+            label=f"reference $q_{joint}^*$")
+    ax.plot(run.t, run.q[:, j], color=_color(run), lw=1.0, label=f"$q_{joint}$, {_label(run)}")
+    ax.set(ylabel=f"$q_{joint}$ [rad]")
+    if title:
+        ax.set_title(title, fontsize=9, loc="right")
+    err.plot(run.t, 1e3 * run.e[:, j], color=_color(run), lw=0.9)
+    err.set(xlabel="t [s]", ylabel=f"$e_{joint}$ [mrad]")
+
+
 @styled
-def joint_tracking(run, joint):
+def joint_tracking(run, joint, bench=None, titles=("ideal", "bench")):
     """q_i and its reference q_i* against time: the simulated Figures 5, 6, 8 and 9.
 
-    `run` is a `prr.simulate.SimulationResult`, `joint` is 1 or 2.
+    `run` is a `prr.simulate.SimulationResult`, `joint` is 1 or 2. With `bench`, a
+    second run (the same controller on the test bench) is drawn in a second column.
 
     Parameters
     ----------
@@ -315,21 +328,27 @@ def joint_tracking(run, joint):
         The run; its settings name the controller in the legend and set the colour.
     joint : int
         1 or 2. Below the angles, the error e_i is drawn in mrad.
+    bench : prr.simulate.SimulationResult, optional
+        A run drawn beside `run`, with its own error scale; none by default.
+    titles : (str, str)
+        Titles of the two columns when `bench` is given.
 
     Returns
     -------
     Figure
     """
-    j = joint - 1
-    fig, (ax, err) = figure(2, 1, width=7.0, height=4.2, sharex=True,
-                            gridspec_kw={"height_ratios": [3, 1]})
-    ax.plot(run.t, run.q_ref[:, j], color=COLORS["ref"], lw=2.2, alpha=0.35,
-            label=f"reference $q_{joint}^*$")
-    ax.plot(run.t, run.q[:, j], color=_color(run), lw=1.0, label=f"$q_{joint}$, {_label(run)}")
-    ax.set(ylabel=f"$q_{joint}$ [rad]")
-    ax.legend(loc="lower left", bbox_to_anchor=(0, 1), ncol=2)
-    err.plot(run.t, 1e3 * run.e[:, j], color=_color(run), lw=0.9)
-    err.set(xlabel="t [s]", ylabel=f"$e_{joint}$ [mrad]")
+    if bench is None:
+        fig, (ax, err) = figure(2, 1, width=7.0, height=4.2, sharex=True,
+                                gridspec_kw={"height_ratios": [3, 1]})
+        _tracking_panels(ax, err, run, joint)
+        ax.legend(loc="lower left", bbox_to_anchor=(0, 1), ncol=2)
+        return fig
+    fig, axes = figure(2, 2, width=10.0, height=4.4, sharex=True,
+                       gridspec_kw={"height_ratios": [3, 1]})
+    axes[0, 1].sharey(axes[0, 0])     # the angles on one scale, each error on its own
+    for col, one in enumerate((run, bench)):
+        _tracking_panels(axes[0, col], axes[1, col], one, joint, titles[col])
+    axes[0, 0].legend(loc="lower left", bbox_to_anchor=(0, 1), ncol=2)
     return fig
 
 
@@ -367,12 +386,25 @@ def tracking_errors(runs, joint, zoom=(8.0, 9.0)):
     return fig
 
 
+def _path_panel(ax, run, magnify, title=None):
+    ax.plot(run.x_ref, run.y_ref, color=COLORS["ref"], lw=2.2, alpha=0.35, label="reference")
+    ax.plot(run.x, run.y, color=_color(run), lw=1.0, label=_label(run))
+    if magnify:
+        ax.plot(run.x_ref + magnify * (run.x - run.x_ref), run.y_ref + magnify * (run.y - run.y_ref),
+                "--", color=_color(run), lw=0.8, label=f"deviation x {magnify:g}")
+    ax.set(xlabel="x [m]", ylabel="y [m]", aspect="equal")
+    if title:
+        ax.set_title(title, fontsize=9, loc="right")
+    ax.legend(loc="upper left", fontsize=8)
+
+
 @styled
-def cartesian_path(run, magnify=None):
+def cartesian_path(run, magnify=None, bench=None, bench_magnify=None, titles=("ideal", "bench")):
     """End-effector path against the reference in the plane: the simulated Figures 11, 12.
 
     With `magnify` = k the deviation from the reference is drawn k times enlarged
-    (dashed), so that errors of a millimetre become visible.
+    (dashed), so that errors of a millimetre become visible. With `bench`, a second run
+    (the same controller on the test bench) is drawn beside the first.
 
     Parameters
     ----------
@@ -380,19 +412,94 @@ def cartesian_path(run, magnify=None):
         The run; its x, y and x_ref, y_ref are drawn in m.
     magnify : float, optional
         The enlargement k of the deviation; by default (or 0) it is not drawn.
+    bench : prr.simulate.SimulationResult, optional
+        A run drawn in a second panel; none by default.
+    bench_magnify : float, optional
+        The enlargement of its deviation (its errors are larger); default `magnify`.
+    titles : (str, str)
+        Titles of the two panels when `bench` is given.
 
     Returns
     -------
     Figure
     """
-    fig, ax = figure(width=5.0, height=4.6)
-    ax.plot(run.x_ref, run.y_ref, color=COLORS["ref"], lw=2.2, alpha=0.35, label="reference")
-    ax.plot(run.x, run.y, color=_color(run), lw=1.0, label=_label(run))
-    if magnify:
-        ax.plot(run.x_ref + magnify * (run.x - run.x_ref), run.y_ref + magnify * (run.y - run.y_ref),
-                "--", color=_color(run), lw=0.8, label=f"deviation x {magnify:g}")
-    ax.set(xlabel="x [m]", ylabel="y [m]", aspect="equal")
-    ax.legend(loc="upper left", fontsize=8)
+    if bench is None:
+        fig, ax = figure(width=5.0, height=4.6)
+        _path_panel(ax, run, magnify)
+        return fig
+    fig, (left, right) = figure(1, 2, width=9.6, height=4.6, sharey=True)
+    _path_panel(left, run, magnify, titles[0])
+    _path_panel(right, bench, magnify if bench_magnify is None else bench_magnify, titles[1])
+    return fig
+
+
+@styled
+def arm_schematic(params, q=(0.6, 0.9), gravity=None):
+    """The arm of Figure 1: two links, their joints, angles, lengths, centres of mass
+    and gravity, drawn at the pose `q`.
+
+    The angles are measured as in (26) and `prr.arm.TwoLinkArm.forward_kinematics`:
+    q1 from the downward vertical, q2 of link 2 relative to link 1, both
+    counter-clockwise.
+
+    Parameters
+    ----------
+    params : prr.params.ArmParameters
+        Table 1: L1, L2 set the drawing, l1, l2 the centres of mass (m1, m2 and I1, I2
+        are named in the legend).
+    q : (float, float)
+        The pose in rad; default (0.6, 0.9).
+    gravity : float, optional
+        g in m/s^2, written beside the gravity arrow; not written by default.
+
+    Returns
+    -------
+    Figure
+    """
+    q1, q2 = float(q[0]), float(q[1])
+    d1 = np.array([np.sin(q1), -np.cos(q1)])             # along link 1
+    d2 = np.array([np.sin(q1 + q2), -np.cos(q1 + q2)])   # along link 2
+    base, elbow = np.zeros(2), params.L1 * d1
+    tip = elbow + params.L2 * d2
+    com1, com2 = params.l1 * d1, elbow + params.l2 * d2
+    fig, ax = figure(width=5.6, height=3.4)
+    ax.plot([-0.05, 0.05], [0, 0], color="0.3", lw=1.0)                     # the base
+    ax.plot([0, 0], [0, -0.12], color="0.6", lw=0.6, ls=":")               # the vertical
+    ax.plot(*zip(base, elbow), color=COLORS["pd"], lw=7, solid_capstyle="round", alpha=0.75)
+    ax.plot(*zip(elbow, tip), color=COLORS["pr"], lw=5, solid_capstyle="round", alpha=0.75)
+    ax.plot(*base, "ks", ms=10)
+    ax.plot(*elbow, "o", color="k", ms=8, mfc="white", mew=2)
+    ax.plot(*tip, "o", color="k", ms=4)
+    for c, name in ((com1, "1"), (com2, "2")):
+        ax.plot(*c, "o", ms=9, mfc="white", mec="k")
+        ax.plot(*c, "+", ms=9, color="k")
+        ax.annotate(f"$m_{name}, I_{name}$", c, xytext=(8, -12), textcoords="offset points", fontsize=9)
+    # the angles: q1 from the downward vertical, q2 from the extension of link 1
+    for centre, start, sweep, r, name in ((base, -np.pi / 2, q1, 0.07, "q_1"),
+                                          (elbow, -np.pi / 2 + q1, q2, 0.06, "q_2")):
+        a = np.linspace(start, start + sweep, 40)
+        ax.plot(centre[0] + r * np.cos(a), centre[1] + r * np.sin(a), color="k", lw=0.9)
+        mid = start + sweep / 2
+        ax.annotate(f"${name}$", centre + (r + 0.025) * np.array([np.cos(mid), np.sin(mid)]),
+                    ha="center", va="center", fontsize=11)
+    ax.plot(*zip(elbow, elbow + 0.1 * d1), color="0.6", lw=0.6, ls=":")
+    # lengths L (joint to joint) and l (joint to centre of mass), offset to either side
+    for start, d, L, l, name, side in ((base, d1, params.L1, params.l1, "1", 1),
+                                       (elbow, d2, params.L2, params.l2, "2", 1)):
+        n = side * np.array([-d[1], d[0]])
+        for length, label, off in ((L, f"$L_{name}$", 0.03), (l, f"$l_{name}$", -0.03)):
+            a, b = start + off * n, start + off * n + length * d
+            ax.annotate("", b, a, arrowprops=dict(arrowstyle="<->", lw=0.8, color="0.3"))
+            ax.annotate(label, (a + b) / 2 + 0.025 * np.sign(off) * n, ha="center", va="center", fontsize=10)
+    g_at = np.array([-0.12, -0.05])
+    ax.annotate("", g_at + [0, -0.1], g_at, arrowprops=dict(arrowstyle="-|>", lw=1.5, color="k"))
+    ax.annotate("g" if gravity is None else f"g = {gravity:g} m/s²", g_at + [0.01, -0.05],
+                fontsize=10, va="center")
+    ax.annotate(r"$\tau_1$", base, xytext=(-22, -4), textcoords="offset points", fontsize=10)
+    ax.annotate(r"$\tau_2$", elbow, xytext=(-22, -4), textcoords="offset points", fontsize=10)
+    pts = np.array([base, elbow, tip, g_at + [0, -0.1]])
+    ax.set(xlabel="x [m]", ylabel="y [m]", aspect="equal",
+           xlim=(pts[:, 0].min() - 0.08, pts[:, 0].max() + 0.06), ylim=(pts[:, 1].min() - 0.04, 0.06))
     return fig
 
 
