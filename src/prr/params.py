@@ -8,8 +8,9 @@ the incremental encoders and `SAMPLE_TIME` the controller period of Section V.
 Notes
 -----
 Table 1 prints I2 = 0.00171 "g m^2". In g m^2 the second link would have an inertia
-about its centre of mass 1000 times smaller than a thin rod of its own mass and length
-(m2 L2^2 / 12 = 7.3e-4 kg m^2), so the unit is a misprint: I2 = 0.00171 kg m^2.
+about its centre of mass about 425 times smaller than a thin rod of its own mass and
+length (m2 L2^2 / 12 = 7.3e-4 kg m^2; `prr.arm_checks.thin_rod_ratio`), so the unit is a
+misprint: I2 = 0.00171 kg m^2.
 
 The paper states 300 pulses per revolution for the encoders, but neither the decoding
 factor nor where the encoder sits relative to the gear box. The default here counts
