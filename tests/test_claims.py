@@ -248,6 +248,11 @@ def test_I2_read_in_g_m2_would_make_link_2_hundreds_of_times_lighter_than_a_rod(
     assert 0.1 < arm_checks.thin_rod_ratio(p, p.I2) < 10     # read in kg m^2: plausible
 
 
+def test_I2_read_in_g_m2_is_1_425th_of_a_rod_not_a_thousandth():
+    p = params.TABLE1
+    assert round(arm_checks.thin_rod_ratio(p, p.I2 * 1e-3)) == 425
+
+
 def test_inertia_matrix_is_positive_definite_over_the_grid(arm_model):
     assert arm_checks.inertia_eigenvalues(arm_model, 61).min() > 1e-3
 
@@ -393,6 +398,74 @@ def test_a_stiffer_pr_design_tracks_better_with_the_same_torques(ideal_runs):
     fast = simulate(PRG(tuning.pr_gains(params.PAPER_PR.nu, params.PAPER_PR.delta, 1000.0)))
     assert np.all(fast.peak_error() < 0.9 * pr.peak_error())
     assert np.abs(fast.tau).max(axis=0) == pytest.approx(np.abs(pr.tau).max(axis=0), rel=1e-2)
+
+
+@pytest.mark.parametrize("joint, root", [(0, 3.670 + 52.781j), (1, 3.410 + 47.957j)])
+def test_the_printed_sign_of_38_puts_a_root_pair_in_the_right_half_plane(joint, root):
+    g = tuning.paper_pr_gains()
+    printed = QuasiPolynomial.pr(g.kP[joint], -g.kR[joint], g.T[joint])
+    top = printed.rightmost_roots(1)
+    assert top.values[0] == pytest.approx(root, abs=1e-3) and top.radius[0] < 1e-6
+    R = printed.radius(0.0)
+    assert printed.count(0.0, R, R) == 2
+    as_16 = QuasiPolynomial.pr(g.kP[joint], g.kR[joint], g.T[joint])
+    assert as_16.count(0.0, as_16.radius(0.0), as_16.radius(0.0)) == 0
+    damped = QuasiPolynomial.pr(g.kP[joint], -g.kR[joint], g.T[joint], g.damping[joint]).rightmost(1)[0]
+    assert -g.sigma[joint] / 2 < damped.real < 0      # stable with 2 delta nu, far from -sigma*
+
+
+def test_the_printed_sign_of_38_diverges_on_the_arm():
+    from prr.simulate import DivergenceError
+    with pytest.raises(DivergenceError) as info:
+        simulate(PRG(sign="(38)"))
+    assert 4.5 < info.value.t < 5.5
+    growth = simulate(PRG(sign="(38)"), t_end=4.0)
+    peaks = [metrics.window_peak(growth, a, a + 1).max() for a in (2, 3)]
+    assert peaks[1] > 10 * peaks[0]
+
+
+def test_pd_poles_with_the_filter_are_those_the_issue_quotes():
+    p300, p100 = (frequency.closed_loop_poles(Loop.pd(0, w)) for w in (300.0, 100.0))
+    assert p300 == pytest.approx([-48.96 + 36.25j, -48.96 - 36.25j, -202.07], abs=0.01)
+    assert p100 == pytest.approx([-32.73 + 78.54j, -32.73 - 78.54j, -34.53], abs=0.01)
+
+
+@pytest.mark.parametrize("joint, rates", [(0, (48.96, 32.73, 35.00)), (1, (41.89, 33.15, 31.50))])
+def test_the_filter_moves_the_pd_decay_rate_from_zeta_omega0(joint, rates):
+    got = [frequency.loop_decay_rate(Loop.pd(joint, w)) for w in (300.0, 100.0, None)]
+    assert got == pytest.approx(list(rates), abs=0.01)
+    assert got[2] == pytest.approx(params.PAPER_PD.zeta[joint] * params.PAPER_PD.omega0[joint])
+    assert got[0] > got[2] > got[1] if joint == 0 else got[0] > got[1] > got[2]
+    sampled = [frequency.loop_decay_rate(Loop.pd(joint, w), TS) for w in (300.0, 100.0)]
+    assert sampled == pytest.approx(got[:2], rel=0.1)
+
+
+@pytest.mark.parametrize("joint", [0, 1])
+def test_on_the_loops_they_close_pd_decays_ten_times_faster_than_pr(joint):
+    pd = frequency.loop_decay_rate(Loop.pd(joint, 300.0))
+    pr = frequency.loop_decay_rate(Loop.pr(joint))
+    pr_sampled = frequency.loop_decay_rate(Loop.pr(joint), TS, delay_mode="linear")
+    assert 9 < pd / pr < 11 and 0 < pr_sampled < pr
+    g = tuning.paper_pr_gains()
+    assert decay.achieved_decay_rate(g.kP[joint], g.kR[joint], g.T[joint], g.damping[joint]) == pytest.approx(g.sigma[joint])
+
+
+@pytest.fixture(scope="module")
+def tracking_bench():
+    runs = experiments.comparison(hardware.Bench.paper(), settings=(experiments.SETTINGS[0], experiments.SETTINGS[3]))
+    return {"PD+G": metrics.tracking_figures(runs["PD+G, wc = 300"]), "PR+G": metrics.tracking_figures(runs["PR+G"])}
+
+
+def test_on_the_bench_pd_torque_reaches_the_limits_and_pr_stays_below(tracking_bench):
+    limit = np.array(params.ACTUATORS.tau_max)
+    assert tracking_bench["PD+G"]["peak_torque"] == pytest.approx(limit)
+    assert np.all(tracking_bench["PR+G"]["peak_torque"] < 0.9 * limit)
+
+
+def test_on_the_bench_errors_are_several_times_the_ideal_ones(tracking_bench, ideal_merit):
+    ratio = np.array([tracking_bench[n]["peak_error"] / ideal_merit[n]["peak_error"] for n in ideal_merit])
+    assert ratio.min() > 3 and ratio.max() < 30
+    assert max(tracking_bench[n]["peak_path_error"] for n in ideal_merit) < 5e-3   # drawn x10
 
 
 # The PR controller chapter.
