@@ -91,12 +91,12 @@ def test_simulate_table(capsys):
     assert len(lines) == 9
 
 
-def test_figures_writes_figures_3_to_18(tmp_path):
+def test_figures_writes_figure_1_and_figures_3_to_18(tmp_path):
     out = tmp_path / "figs"
     result = run("figures", "--out", str(out), "--duration", "2")
     assert result.returncode == 0, result.stderr
     names = sorted(p.name for p in out.iterdir())
-    assert names == [f"fig{n:02d}.png" for n in range(3, 19)]
+    assert names == ["fig01.png"] + [f"fig{n:02d}.png" for n in range(3, 19)]
     assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names)
     assert result.stderr == ""           # no progress bar into a pipe or a log
 

@@ -9,7 +9,8 @@ test bench (`prr.hardware.Bench.paper`) and prints the summary metrics of
 `prr.metrics.summary` per joint.
 
 ``prr figures --out DIR [--duration S]`` writes every figure of the book that
-reproduces a paper figure, fig03.png ... fig18.png (7 and 10 from the bench), with a
+reproduces a paper figure, fig01.png (the arm schematic) and fig03.png ... fig18.png
+(7, 10 and 13-18 from the bench; 5, 6, 8, 9, 11 and 12 ideal beside the bench), with a
 progress bar on stderr.
 
 ``prr`` alone prints the usage and the commands; ``prr --version`` prints the version.
@@ -88,7 +89,7 @@ def _parser():
 
     figs = commands.add_parser(
         "figures", help="write the book's reproductions of the paper's figures",
-        description="Write fig03.png ... fig18.png (the paper's figure numbers) into a directory.")
+        description="Write fig01.png and fig03.png ... fig18.png (the paper's figure numbers) into a directory.")
     figs.add_argument("--out", required=True, help="output directory (created if missing)")
     figs.add_argument("--duration", type=float, default=25.0,
                       help="length of the simulated runs in s, default 25 (the paper's scenario)")
@@ -176,14 +177,18 @@ def _figures(args):
         return plots.sigma_regions(pic, title=f"q{j + 1}: boundaries for sigma = 0.3 ... 0.99 sigma*")
 
     limits = params.ACTUATORS.tau_max
+    pd_label = experiments.SETTINGS[0][0]          # PD+G with the paper's omega_c = 300
     makers = {
+        1: lambda: plots.arm_schematic(params.TABLE1, gravity=params.GRAVITY),
         3: lambda: region_figure(0), 4: lambda: region_figure(1),
-        5: lambda: plots.joint_tracking(ideal()[0], 1), 6: lambda: plots.joint_tracking(ideal()[1], 1),
+        5: lambda: plots.joint_tracking(ideal()[0], 1, bench=bench()[pd_label]),
+        6: lambda: plots.joint_tracking(ideal()[1], 1, bench=bench()["PR+G"]),
         7: lambda: plots.bench_errors(bench(), 1, zoom),
-        8: lambda: plots.joint_tracking(ideal()[0], 2), 9: lambda: plots.joint_tracking(ideal()[1], 2),
+        8: lambda: plots.joint_tracking(ideal()[0], 2, bench=bench()[pd_label]),
+        9: lambda: plots.joint_tracking(ideal()[1], 2, bench=bench()["PR+G"]),
         10: lambda: plots.bench_errors(bench(), 2, zoom),
-        11: lambda: plots.cartesian_path(ideal()[0], magnify=200),
-        12: lambda: plots.cartesian_path(ideal()[1], magnify=200),
+        11: lambda: plots.cartesian_path(ideal()[0], magnify=200, bench=bench()[pd_label], bench_magnify=10),
+        12: lambda: plots.cartesian_path(ideal()[1], magnify=200, bench=bench()["PR+G"], bench_magnify=10),
         13: lambda: plots.bench_torques(bench(), 1, limits[0]),
         14: lambda: plots.bench_torques(bench(), 2, limits[1]),
         15: lambda: plots.torque_spectra(metrics.torque_spectra(bench()), 1),
