@@ -400,6 +400,16 @@ def test_a_stiffer_pr_design_tracks_better_with_the_same_torques(ideal_runs):
     assert np.abs(fast.tau).max(axis=0) == pytest.approx(np.abs(pr.tau).max(axis=0), rel=1e-2)
 
 
+def test_pd_filtering_q_instead_of_e_doubles_the_rms_error_of_joint_1(ideal_merit):
+    from prr.control import PDG
+    of_q = metrics.tracking_figures(simulate(PDG(derivative="q")))
+    assert of_q["rms_error"][0] / ideal_merit["PD+G"]["rms_error"][0] > 2
+
+
+def test_the_rounded_delays_are_26_and_29_samples():
+    assert [r.samples for r in decay.delay_rounding()] == [26, 29]
+
+
 @pytest.mark.parametrize("joint, root", [(0, 3.670 + 52.781j), (1, 3.410 + 47.957j)])
 def test_the_printed_sign_of_38_puts_a_root_pair_in_the_right_half_plane(joint, root):
     g = tuning.paper_pr_gains()
