@@ -600,6 +600,18 @@ def test_printed_sigma_is_the_rule_truncated():
     assert np.floor(sigma * 1e3) / 1e3 == pytest.approx(printed, abs=1e-12)
 
 
+@pytest.mark.parametrize("j", [0, 1])
+def test_design_promises_pr_twice_pd_but_the_closed_loops_reverse_the_order(j):
+    from prr import frequency
+    from prr.frequency import Loop
+    pr, pd = tuning.paper_pr_gains(), tuning.paper_pd_gains()
+    design_pd = pd.kD[j] / 2                       # the real part of the roots of (33), zeta < 1
+    assert 1.8 < pr.sigma[j] / design_pd < 2.2
+    closed_pd = frequency.loop_decay_rate(Loop.pd(j, params.PAPER_CUTOFF))
+    closed_pr = frequency.loop_decay_rate(Loop.pr(j))
+    assert closed_pd > 5 * closed_pr > 0
+
+
 # The instructors' chapter.
 
 def test_the_exercise_table_lists_every_exercise_of_the_book():
