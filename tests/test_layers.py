@@ -15,13 +15,13 @@ import pytest
 SRC = pathlib.Path(__file__).resolve().parents[1] / "src" / "prr"
 
 LAYERS = [
-    ("leaves", {"params", "validate", "progressbar", "tables", "pages"}),
+    ("leaves", {"params", "validate", "progressbar", "tables", "pages", "files"}),
     ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
     ("analysis", {"regions", "decay", "crossing"}),
     ("robot", {"arm", "arm_checks", "trajectory", "bounds"}),
     ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
-    ("experiments", {"experiments"}),
+    ("experiments", {"experiments", "sweep"}),
     ("presentation", {"plots", "widgets", "cli", "__main__"}),
 ]
 LAYER = {name: i for i, (_, names) in enumerate(LAYERS) for name in names}

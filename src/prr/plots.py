@@ -5,14 +5,14 @@ Chapters decide how to show a figure; styling lives here, in `STYLE`, applied by
 """
 import functools
 import io
-import os
-import tempfile
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 import numpy as np
 from PIL import Image
+
+from .files import writable, write_atomically
 
 __all__ = ["STYLE", "COLORS", "styled", "figure", "png", "write_atomically", "writable",
            "decay_envelope", "loop_responses",
@@ -101,43 +101,6 @@ def png(fig, dpi=None):
     out = io.BytesIO()
     fig.savefig(out, format="png", dpi=dpi)
     return out.getvalue()
-
-
-def write_atomically(path, data):
-    """Write `data` to `path` whole or not at all: a temporary file beside it, renamed.
-
-    An error or an interrupt while writing leaves the old file (or none), never a part.
-
-    Parameters
-    ----------
-    path : str or os.PathLike
-        The file to write.
-    data : bytes
-        Its content.
-    """
-    path = os.fspath(path)
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=os.path.dirname(os.path.abspath(path)))
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def writable(directory):
-    """Raise OSError now if files cannot be created in `directory`.
-
-    Parameters
-    ----------
-    directory : str or os.PathLike
-        An existing folder.
-    """
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=os.fspath(directory))
-    os.close(fd)
-    os.unlink(tmp)
 
 
 class BookFigure(Figure):
