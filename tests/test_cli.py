@@ -1,12 +1,14 @@
 """The command line: tables, JSON, exit codes; run as `prr` and as `python -m prr`."""
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import pytest
 
-from prr import cli, experiments, tuning
+from prr import cli, experiments, sweep, tuning
 
 PRR = os.path.join(os.path.dirname(sys.executable), "prr")
 
@@ -127,7 +129,7 @@ def test_bare_prr_prints_the_usage_and_the_commands(args):
     result = run(*args)
     assert result.returncode == 0 and result.stderr == ""
     assert result.stdout.startswith("usage: prr [-h] [--version]")
-    for command in ("tune", "simulate", "figures"):
+    for command in ("tune", "simulate", "figures", "sweep"):
         assert command in result.stdout
 
 
@@ -146,3 +148,81 @@ def test_a_closed_pipe_ends_quietly():
         stderr = process.stderr.read().decode()
         assert process.wait(timeout=60) == 141
     assert stderr == ""
+
+
+# prr sweep: a small grid with one design that has no gains.
+SWEEP_GRID = {"bench": "paper", "t_end": 1.0, "seeds": 2,
+              "grid": {"controller": ["pd", "pr"], "kappa": [196, -3000]}}
+
+
+@pytest.fixture
+def grid_file(tmp_path):
+    path = tmp_path / "grid.json"
+    path.write_text(json.dumps(SWEEP_GRID))
+    return path
+
+
+@pytest.mark.parametrize("extra", [[], ["--workers", "2"]])
+def test_sweep_writes_the_table_of_the_api_and_reports_failed_runs(grid_file, tmp_path, extra):
+    out = tmp_path / "results.csv"
+    result = run("sweep", str(grid_file), "--out", str(out), *extra)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0] == f"6 runs, 4 ok, 2 failed: wrote {out} (grid in results.csv.json)"
+    assert lines[1].startswith("run 4 failed: ValueError: kappa must be > -nu^2 (1 - delta^2)")
+    assert sweep.SweepTable.load(out).equals(sweep.sweep(SWEEP_GRID, progress=False))
+
+
+def test_sweep_on_a_dask_scheduler(grid_file, tmp_path, capsys):
+    distributed = pytest.importorskip("distributed")
+    out = tmp_path / "results.csv"
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
+                                  dashboard_address=None) as cluster:
+        assert cli.main(["sweep", str(grid_file), "--out", str(out), "--scheduler",
+                         cluster.scheduler_address]) == 0
+    assert capsys.readouterr().out.startswith("6 runs, 4 ok, 2 failed")
+    assert sweep.SweepTable.load(out).equals(sweep.sweep(SWEEP_GRID, progress=False))
+
+
+@pytest.mark.parametrize("content, message", [
+    ('{"grid": {"nu": [40, "fast"]}}', "prr sweep: error: grid field 'nu': each value must be a number"),
+    ('{"grid": {"kapa": [1]}}', "prr sweep: error: grid field 'kapa' is unknown"),
+    ('{"seeds": -2}', "prr sweep: error: grid key 'seeds' must be >= 1"),
+    ('{"grid": ', "prr sweep: error: grid file "),
+])
+def test_sweep_refuses_a_bad_grid_file_naming_the_field(tmp_path, content, message):
+    path = tmp_path / "grid.json"
+    path.write_text(content)
+    result = run("sweep", str(path), "--out", str(tmp_path / "r.csv"))
+    assert result.returncode == 2 and result.stdout == ""
+    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+    assert result.stderr.startswith(message), result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["grid.json"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--workers", "0"], "prr sweep: error: workers must be"),
+    (["--out", "/nonexistent-dir/r.csv"], "prr sweep: error: cannot write --out"),
+])
+def test_sweep_refuses_bad_options(grid_file, tmp_path, args, message):
+    base = {"--out": str(tmp_path / "r.csv")}
+    base.update(dict(zip(args[::2], args[1::2])))
+    result = run("sweep", str(grid_file), *[x for kv in base.items() for x in kv])
+    assert result.returncode == 2 and result.stderr.startswith(message), result.stderr
+
+
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_ctrl_c_stops_a_sweep_cleanly_with_no_file(tmp_path, workers):
+    path = tmp_path / "grid.json"
+    path.write_text(json.dumps({"grid": {"nu": list(range(40, 80))}}))     # 40 runs of 25 s
+    out = tmp_path / "results.csv"
+    with subprocess.Popen([PRR, "sweep", str(path), "--out", str(out), "--workers", workers],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                          start_new_session=True) as process:
+        time.sleep(4)                                          # the runs are under way
+        assert process.poll() is None
+        os.killpg(process.pid, signal.SIGINT)                  # what Ctrl-C in a terminal does
+        stdout, stderr = process.communicate(timeout=30)
+    assert process.returncode == 130, stderr
+    assert stdout == "" and stderr == "prr sweep: interrupted\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["grid.json"]

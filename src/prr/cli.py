@@ -12,6 +12,12 @@ test bench (`prr.hardware.Bench.paper`) and prints the summary metrics of
 reproduces a paper figure, fig03.png ... fig18.png (7 and 10 from the bench), with a
 progress bar on stderr.
 
+``prr sweep GRID.json --out results.csv [--workers N] [--scheduler ADDRESS]`` runs a
+sweep of `prr.sweep` over the grid in GRID.json (the format is in ``prr sweep --help``,
+the module notes of `prr.sweep` and the README), in this process, on N local worker
+processes or on the Dask scheduler at ADDRESS, with a progress bar on stderr, and writes
+the table (CSV, one row per run) and its grid (``results.csv.json``) atomically.
+
 ``prr`` alone prints the usage and the commands; ``prr --version`` prints the version.
 
 Bad input ends with a one-line message on stderr and exit status 2, never a traceback.
@@ -33,7 +39,7 @@ import sys
 
 import numpy as np
 
-from . import experiments, hardware, metrics, params, plots, progressbar, regions, tuning, validate
+from . import experiments, hardware, metrics, params, plots, progressbar, regions, sweep, tuning, validate
 from .control import PDG, PRG
 from .simulate import simulate
 from .tables import format_table
@@ -93,7 +99,64 @@ def _parser():
     figs.add_argument("--duration", type=float, default=25.0,
                       help="length of the simulated runs in s, default 25 (the paper's scenario)")
     figs.set_defaults(run=_figures)
+
+    sw = commands.add_parser(
+        "sweep", help="run the paper's scenario over a grid of parameters times seeds",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Run the paper's 25 s scenario for every point of a grid of design and bench "
+                    "parameters times seeds, and write one row per run (parameters, status, figures of "
+                    "merit per joint) to a CSV file, with the grid in a JSON file beside it "
+                    "(OUT.json). A failed run is a row with status 'failed' and its message.",
+        epilog=GRID_HELP)
+    sw.add_argument("grid", metavar="GRID.json", help="the grid file (format below)")
+    sw.add_argument("--out", required=True, help="the CSV file to write (and OUT.json beside it)")
+    sw.add_argument("--workers", type=int, default=1,
+                    help=f"local worker processes, 1 (this process, the default) to {sweep.MAX_WORKERS}")
+    sw.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="address of a Dask scheduler (tcp://host:8786) whose workers run the sweep; "
+                         "they need prr installed")
+    sw.set_defaults(run=_sweep)
     return parser
+
+
+GRID_HELP = """grid file (JSON):
+  {"bench": "paper",            base bench: "paper" (Bench.paper()) or "ideal"; default "paper"
+   "t_end": 25.0,               length of each run in s; default 25
+   "seeds": 3,                  count n (seeds 0..n-1) or a list of seeds; default 1
+   "grid": {                    parameter -> list of values; the runs are the product
+     "controller": ["pd", "pr"],
+     "nu": [40, [50, 45], 60],  a number (both joints) or [joint 1, joint 2]
+     "delta": [0.5, 0.7]}}
+grid parameters (defaults: the paper's choices, or the base bench's):
+  controller         "pr" or "pd"
+  nu, delta          per joint; PR+G's nu (rad/s) and delta; PD+G's omega0 and zeta
+  kappa              per joint, 1/s^2 (PR+G only)
+  omega_c            PD+G cut-off in rad/s, null for no filter (PD+G only)
+  encoder_ppr        pulses per revolution (x4 decoding), null for exact angles
+  noise              measurement noise, rad
+  saturation         torque limits per joint, N m, null for none
+  computation_delay  0 or 1 sample
+  round_delays       true or false
+  viscous, coulomb   friction per joint, N m s/rad and N m
+example: prr sweep grid.json --out results.csv --workers 2"""
+
+
+def _sweep(args):
+    grid = sweep.load_grid(args.grid)              # a bad grid stops here, before any run
+    out = os.path.abspath(args.out)
+    try:
+        plots.writable(os.path.dirname(out))       # fail now, not after hours of computing
+    except OSError as error:
+        raise ValueError(f"cannot write --out {args.out!r}: {error.strerror}") from None
+    table = sweep.sweep(grid, workers=args.workers, scheduler=args.scheduler)
+    sidecar = table.save(out)
+    failed = table.failed()
+    lines = [f"{len(table)} runs, {len(table) - len(failed)} ok, {len(failed)} failed: "
+             f"wrote {args.out} (grid in {os.path.basename(sidecar)})"]
+    lines += [f"run {run} failed: {message}" for run, message in failed[:5]]
+    if len(failed) > 5:
+        lines.append(f"... and {len(failed) - 5} more failed runs (status 'failed' in the table)")
+    return "\n".join(lines)
 
 
 def _cutoff(text):
@@ -221,7 +284,7 @@ def main(argv=None):
     ----------
     argv : list of str, optional
         The arguments after ``prr``, e.g. ``["tune", "--nu", "50"]``; default None reads
-        ``sys.argv[1:]``. Subcommands: ``tune``, ``simulate``, ``figures`` (see the
+        ``sys.argv[1:]``. Subcommands: ``tune``, ``simulate``, ``figures``, ``sweep`` (see the
         module docstring).
 
     Returns

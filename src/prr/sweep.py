@@ -423,6 +423,9 @@ def load_grid(source):
     """
     if isinstance(source, dict):
         raw = source
+    elif not isinstance(source, (str, os.PathLike)):
+        raise ValueError(f"a grid must be a JSON object (a dict) or the path of a JSON file, "
+                         f"got {type(source).__name__}")
     else:
         path = os.fspath(source)
         with open(path, encoding="utf-8") as f:
@@ -440,7 +443,7 @@ def load_grid(source):
     bench = raw.get("bench", "paper")
     if bench not in ("paper", "ideal"):
         raise ValueError(f"grid key 'bench' must be 'paper' or 'ideal', got {bench!r}")
-    t_end = raw.get("t_end", 25.0)
+    t_end = _plain(raw.get("t_end", 25.0))
     if isinstance(t_end, bool) or not isinstance(t_end, (int, float)):
         raise ValueError(f"grid key 't_end' must be a number of seconds, got {t_end!r}")
     t_end = float(validate.positive("grid key 't_end'", t_end))
@@ -459,13 +462,14 @@ def load_grid(source):
         if name not in PARAMETERS:
             hint = " (seeds are the top-level key 'seeds')" if name == "seed" else ""
             raise ValueError(f"grid field {name!r} is unknown{hint}; the fields are {', '.join(PARAMETERS)}")
-        if not isinstance(values, list) or not values:
-            raise ValueError(f"grid field {name!r} must be a non-empty list of values, got {values!r}")
-        checked[name] = [_value(name, v) for v in values]
+        if not isinstance(values, (list, tuple)) or not values:
+            raise ValueError(f"grid field {name!r} must be a non-empty list of values, got {values!r}"[:300])
+        checked[name] = [_value(name, _plain(v)) for v in values]
     return {"bench": bench, "t_end": t_end, "seeds": seeds, "grid": checked}
 
 
 def _seeds(seeds):
+    seeds = _plain(seeds)
     if isinstance(seeds, int) and not isinstance(seeds, bool):
         validate.limit("grid key 'seeds'", seeds, MAX_RUNS, "runs", "prr.sweep.MAX_RUNS")
         if seeds < 1:
@@ -481,7 +485,17 @@ def _seeds(seeds):
 
 
 def _number(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    return (isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
+            and math.isfinite(v))
+
+
+def _plain(v):
+    """A number or pair as JSON holds it (numpy scalars and tuples from Python callers)."""
+    if isinstance(v, (list, tuple)):
+        return [_plain(x) for x in v]
+    if isinstance(v, (np.integer, np.floating)):
+        return v.item()
+    return v
 
 
 def _value(name, v):
@@ -543,8 +557,9 @@ def plan(grid):
     Returns
     -------
     list of dict
-        Each with ``run`` (its index), every parameter of `PARAMETERS` (None where it
-        does not apply), ``seed``, ``t_end`` and ``base`` (the base bench).
+        Each with ``run`` (its index), the design parameters (the paper's where the grid
+        has none, None where one does not apply), the bench fields the grid sets (the
+        others are the base bench's), ``seed``, ``t_end`` and ``base`` (the base bench).
 
     Raises
     ------
