@@ -59,3 +59,19 @@ def test_root_certificates_draws_each_disk_to_scale():
     assert len(circles) == 2 * len(split.values) == 6
     assert np.allclose(sorted(c.radius for c in circles[1::2]), sorted(split.radius))
     assert axes[0].get_xlim() == (-1.03, -0.97)
+
+
+def test_design_chart_draws_the_cells_it_is_given_and_marks_the_choice():
+    xs, ys = [30.0, 40.0, 50.0], [0.5, 0.7]
+    pd = [np.array([[1.0, 2.0, 3.0], [4.0, 5.0, np.nan]]), np.full((2, 3), 0.5)]
+    pr = [np.array([[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]), np.full((2, 3), 0.05)]
+    fig = plots.design_chart(xs, ys, {"PD+G": pd, "PR+G": pr}, "nu", "delta", "ISI", mark=(50.0, 0.7))
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == ["PD+G, joint 1", "PR+G, joint 1", "PD+G, joint 2",
+                                                 "PR+G, joint 2"]
+    np.testing.assert_array_equal(panels[1].collections[0].get_array().reshape(2, 3), pr[0])
+    assert len(panels[0].texts) == 5                    # the NaN cell is left blank
+    assert all(ax.lines[0].get_xydata().tolist() == [[50.0, 0.7]] for ax in panels)
+    # One colour scale per joint's row, from the smallest to the largest value of the row.
+    assert panels[0].collections[0].norm.vmin == panels[1].collections[0].norm.vmin == 0.1
+    assert fig._repr_png_().startswith(b"\x89PNG")
