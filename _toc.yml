@@ -19,6 +19,7 @@ parts:
       - file: book/comparison
       - file: book/frequency
       - file: book/assumptions
+      - file: book/design_charts
   - caption: Teaching
     chapters:
       - file: book/dashboards

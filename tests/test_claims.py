@@ -584,3 +584,77 @@ def test_simulated_pd_plateau_ratio_is_that_of_the_linear_theory(bench_claims):
     assert simulated[0] == pytest.approx(theory[0], rel=0.10)
     # joint 2: the nominal PD+G saturates the small motor, which clips its torque noise
     assert simulated[1] < theory[1] and bench_claims.summaries[PD300]["saturation"][1] > 0.01
+
+
+# --- design_charts.md ---
+# The chapter's sweep, with the chapter's grid; per (nu_1, delta) cell, over the seeds.
+
+CHART_GRID = {"bench": "paper", "t_end": 25.0, "seeds": 3,
+              "grid": {"controller": ["pd", "pr"], "nu": [[30, 27], [40, 36], [50, 45], [60, 54], [70, 63]],
+                       "delta": [0.5, 0.7, 0.9]}}
+CHART_PAPER = (50.0, 0.7)
+
+
+@pytest.fixture(scope="module")
+def chart_table():
+    from prr import sweep
+    return sweep.sweep(CHART_GRID, workers=2, progress=False)
+
+
+def chart_cells(table, measure, kind, reduce=np.median):
+    """measure per joint over the grid, shape (2, deltas, nus), reduced over the seeds."""
+    return np.stack([table.chart(f"{measure}_{j}", "nu_1", "delta_1", reduce=reduce, controller=kind)[2]
+                     for j in (1, 2)])
+
+
+def test_chart_runs_all_succeed(chart_table):
+    assert len(chart_table) == 90 and chart_table.failed() == []
+
+
+def test_pr_torque_noise_is_over_10x_below_pd_in_every_cell_for_every_seed(chart_table):
+    gap = chart_cells(chart_table, "power_above", "pd", np.min) / chart_cells(chart_table, "power_above", "pr", np.max)
+    assert gap.min() > 10
+    assert gap[0].min() > 15                                  # joint 1: about 20x at the least
+
+
+@pytest.mark.parametrize("kind", ["pd", "pr"])
+def test_torque_noise_grows_with_nu_at_every_delta(chart_table, kind):
+    noise = chart_cells(chart_table, "power_above", kind)
+    assert (np.diff(noise, axis=2) > 0).all()
+
+
+def test_pd_noise_grows_with_delta_while_pr_noise_hardly_changes(chart_table):
+    pd, pr = (chart_cells(chart_table, "power_above", kind) for kind in ("pd", "pr"))
+    assert (np.diff(pd, axis=1) > 0).all() and (pd[:, -1] / pd[:, 0]).min() > 1.5
+    assert (np.abs(pr[:, -1, :-1] / pr[:, 0, :-1] - 1) < 0.2).all()        # nu_1 <= 60
+
+
+def test_pr_tracks_joint_2_better_in_most_cells_and_pd_saturates_it(chart_table):
+    pr_wins = chart_cells(chart_table, "isi", "pr", np.max)[1] < chart_cells(chart_table, "isi", "pd", np.min)[1]
+    pd_wins = chart_cells(chart_table, "isi", "pd", np.max)[1] < chart_cells(chart_table, "isi", "pr", np.min)[1]
+    assert pr_wins.sum() >= 12 and pd_wins.sum() <= 3
+    i, k = [0.5, 0.7, 0.9].index(CHART_PAPER[1]), [30, 40, 50, 60, 70].index(CHART_PAPER[0])
+    assert pr_wins[i, k]
+    assert chart_cells(chart_table, "saturation_share", "pd")[1, i, k] > 0.1
+    assert chart_cells(chart_table, "saturation_share", "pr", np.max).max() < 0.001
+
+
+def test_pd_joint_2_isi_grows_with_delta_and_pr_falls_with_nu(chart_table):
+    pd, pr = (chart_cells(chart_table, "isi", kind)[1] for kind in ("pd", "pr"))
+    assert (np.diff(pd, axis=0) > 0).all()
+    assert (np.diff(pr[:2], axis=1) < 0).all()                # delta <= 0.7
+
+
+def test_neither_controller_tracks_joint_1_better_everywhere(chart_table):
+    pr_wins = chart_cells(chart_table, "isi", "pr", np.max)[0] < chart_cells(chart_table, "isi", "pd", np.min)[0]
+    pd_wins = chart_cells(chart_table, "isi", "pd", np.max)[0] < chart_cells(chart_table, "isi", "pr", np.min)[0]
+    assert pr_wins.sum() >= 3 and pd_wins.sum() >= 3
+
+
+def test_pr_tracks_better_than_the_paper_choice_only_at_more_torque_noise(chart_table):
+    isi, noise = chart_cells(chart_table, "isi", "pr"), chart_cells(chart_table, "power_above", "pr")
+    i, k = [0.5, 0.7, 0.9].index(CHART_PAPER[1]), [30, 40, 50, 60, 70].index(CHART_PAPER[0])
+    for j in range(2):
+        best = np.unravel_index(np.argmin(isi[j]), isi[j].shape)
+        assert best != (i, k) and isi[j][best] < 0.7 * isi[j][i, k]
+        assert noise[j][best] > 2 * noise[j][i, k]
