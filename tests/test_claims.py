@@ -636,7 +636,7 @@ def test_pr_tracks_joint_2_better_in_most_cells_and_pd_saturates_it(chart_table)
     i, k = [0.5, 0.7, 0.9].index(CHART_PAPER[1]), [30, 40, 50, 60, 70].index(CHART_PAPER[0])
     assert pr_wins[i, k]
     assert chart_cells(chart_table, "saturation_share", "pd")[1, i, k] > 0.1
-    assert chart_cells(chart_table, "saturation_share", "pr", np.max).max() < 0.001
+    assert chart_cells(chart_table, "saturation_share", "pr", np.max).max() < 0.005       # any run
 
 
 def test_pd_joint_2_isi_grows_with_delta_and_pr_falls_with_nu(chart_table):

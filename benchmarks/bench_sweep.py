@@ -1,0 +1,71 @@
+"""Speed of `prr.sweep` on the local pool (`make bench`, issue 15).
+
+Figures: a sweep of 1,000 runs (PD+G and PR+G, 10 nu x 5 delta x 10 seeds on the paper's
+bench) in this process (``workers=1``) and on a pool of 2 worker processes, in runs per
+second, and the scaling from 1 to 2 workers. Target: 2 workers give at least 1.5 times
+the runs per second of 1 (the machine has 2 cores; the pool's start-up and this
+process's share of the work keep it below 2). Beside it, the honest baseline: the same
+runs as a plain loop of `prr.experiments.run` and `prr.metrics.summary`, no sweep
+machinery, on the first 50 runs.
+
+The runs are 2.5 s long, a tenth of the paper's 25 s scenario: 1,000 full runs take
+about 0.15-0.3 s each here today, 3 to 5 minutes per figure. The 25 s cost per run is
+measured on a few runs and printed; a compiled simulation kernel (issue 15, item 1) will
+make the full length affordable, and then T_END goes back to 25.
+"""
+import os
+import time
+
+from prr import experiments, metrics, sweep, tuning
+from prr.hardware import Bench
+
+T_END = 2.5
+"""Length of each run in s (the paper's scenario is 25 s; see the module notes)."""
+SCALING_TARGET = 1.5
+GRID = {"bench": "paper", "t_end": T_END, "seeds": 10,
+        "grid": {"controller": ["pd", "pr"], "nu": [30 + 5 * i for i in range(10)],
+                 "delta": [0.5, 0.6, 0.7, 0.8, 0.9]}}
+
+
+def plain_loop(specs):
+    """The runs by hand: bench, gains, controller, run, summary; no table, no pool."""
+    for spec in specs:
+        bench = Bench.paper(seed=spec["seed"])
+        nu, delta = [spec["nu"]] * 2, [spec["delta"]] * 2
+        if spec["controller"] == "pd":
+            controller = bench.pd(300.0, tuning.pd_gains(nu, delta))
+        else:
+            controller = bench.pr(tuning.pr_gains(nu, delta, 196.0))
+        metrics.summary(experiments.run(bench, controller, spec["t_end"]), limits=bench.saturation)
+
+
+def timed(fn):
+    t0 = time.perf_counter()
+    out = fn()
+    return time.perf_counter() - t0, out
+
+
+def main():
+    specs = sweep.plan(GRID)
+    n = len(specs)
+    load = os.getloadavg()[0]
+    full, _ = timed(lambda: sweep.sweep(GRID | {"t_end": 25.0, "seeds": 1, "grid": {"controller": ["pd", "pr"]}},
+                                        progress=False))
+    dt_loop, _ = timed(lambda: plain_loop(specs[:50]))
+    dt1, one = timed(lambda: sweep.sweep(GRID, workers=1, progress=False))
+    dt2, two = timed(lambda: sweep.sweep(GRID, workers=2, progress=False))
+    scaling = dt1 / dt2
+    ok = [scaling >= SCALING_TARGET and one.equals(two)]
+    print(f"sweep of {n} runs of {T_END:g} s (a tenth of the paper's 25 s; a 25 s run costs "
+          f"{full / 2:.2f} s here today): load average {load:.1f} on {os.cpu_count()} cores")
+    print(f"  plain loop of run + summary (first 50 runs): {50 / dt_loop:.1f} runs/s")
+    print(f"  workers=1 (this process): {n / dt1:.1f} runs/s, {dt1:.1f} s")
+    print(f"  workers=2 (local pool):   {n / dt2:.1f} runs/s, {dt2:.1f} s; the same table bit for bit: "
+          f"{one.equals(two)}")
+    print(f"  scaling 1 -> 2 workers: {scaling:.2f}x (target >= {SCALING_TARGET}x) "
+          f"{'OK' if ok[-1] else 'MISSED'}")
+    return ok
+
+
+if __name__ == "__main__":
+    main()
