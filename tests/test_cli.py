@@ -211,6 +211,25 @@ def test_sweep_refuses_bad_options(grid_file, tmp_path, args, message):
     assert result.returncode == 2 and result.stderr.startswith(message), result.stderr
 
 
+def cpu_seconds(pid):
+    """CPU time of a process and its descendants so far, s."""
+    import psutil
+
+    try:
+        procs = [psutil.Process(pid)]
+        procs += procs[0].children(recursive=True)
+    except psutil.NoSuchProcess:
+        return 0.0
+    total = 0.0
+    for p in procs:
+        try:
+            times = p.cpu_times()
+            total += times.user + times.system
+        except psutil.NoSuchProcess:
+            pass
+    return total
+
+
 @pytest.mark.parametrize("workers", ["1", "2"])
 def test_ctrl_c_stops_a_sweep_cleanly_with_no_file(tmp_path, workers):
     path = tmp_path / "grid.json"
@@ -219,10 +238,18 @@ def test_ctrl_c_stops_a_sweep_cleanly_with_no_file(tmp_path, workers):
     with subprocess.Popen([PRR, "sweep", str(path), "--out", str(out), "--workers", workers],
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                           start_new_session=True) as process:
-        time.sleep(4)                                          # the runs are under way
+        # Interrupted once the runs are under way: prr imported and seconds of CPU spent,
+        # in this process or its workers, however loaded the machine is.
+        deadline = time.monotonic() + 120
+        while cpu_seconds(process.pid) < 3 and time.monotonic() < deadline:
+            time.sleep(0.2)
         assert process.poll() is None
+        import psutil
+        workers_seen = psutil.Process(process.pid).children(recursive=True)
         os.killpg(process.pid, signal.SIGINT)                  # what Ctrl-C in a terminal does
         stdout, stderr = process.communicate(timeout=30)
     assert process.returncode == 130, stderr
+    gone, alive = psutil.wait_procs(workers_seen, timeout=20)  # the pool's processes end too
+    assert alive == []
     assert stdout == "" and stderr == "prr sweep: interrupted\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["grid.json"]
