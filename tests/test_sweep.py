@@ -207,3 +207,10 @@ def test_columns_are_documented_in_the_module_notes():
         stem = column.rsplit("_", 1)[0] if column[-2:] in ("_1", "_2") else column
         assert f"``{stem}" in notes, column
     assert os.path.basename(sweep.__file__) == "sweep.py"
+
+
+def test_plan_checks_a_grid_that_looks_loaded():
+    with pytest.raises(ValueError, match="grid field 'nu'"):
+        sweep.plan({"bench": "paper", "t_end": 25.0, "seeds": [0], "grid": {"nu": ["x"]}})
+    grid = sweep.load_grid(SMALL)
+    assert sweep.load_grid(grid) == grid

@@ -572,7 +572,7 @@ def plan(grid):
     >>> [(r["controller"], r["kappa"]) for r in runs]
     [('pd', None), ('pr', 100), ('pr', 196)]
     """
-    grid = grid if _is_loaded(grid) else load_grid(grid)
+    grid = load_grid(grid)                   # idempotent: a loaded grid is checked again, cheaply
     axes = grid["grid"]
     size = math.prod(len(v) for v in axes.values()) * len(grid["seeds"])
     validate.limit("grid", size, MAX_RUNS, "runs", "prr.sweep.MAX_RUNS")
@@ -597,10 +597,6 @@ def plan(grid):
                 seen.add(key)
                 runs.append({"run": len(runs)} | spec)
     return runs
-
-
-def _is_loaded(grid):
-    return isinstance(grid, dict) and set(grid) == set(_KEYS) and isinstance(grid.get("seeds"), list)
 
 
 def _pair(v):
