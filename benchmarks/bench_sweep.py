@@ -6,7 +6,9 @@ second, and the scaling from 1 to 2 workers. Target: 2 workers give at least 1.5
 the runs per second of 1 (the machine has 2 cores; the pool's start-up and this
 process's share of the work keep it below 2). Beside it, the honest baseline: the same
 runs as a plain loop of `prr.experiments.run` and `prr.metrics.summary`, no sweep
-machinery, on the first 50 runs.
+machinery, on the first 50 runs. CPU seconds per run are printed beside the wall times:
+on a machine shared with other work the wall-clock scaling says more about the others
+than about the pool.
 
 The runs are 2.5 s long, a tenth of the paper's 25 s scenario: 1,000 full runs take
 about 0.15-0.3 s each here today, 3 to 5 minutes per figure. The 25 s cost per run is
@@ -14,7 +16,10 @@ measured on a few runs and printed; a compiled simulation kernel (issue 15, item
 make the full length affordable, and then T_END goes back to 25.
 """
 import os
+import threading
 import time
+
+import psutil
 
 from prr import experiments, metrics, sweep, tuning
 from prr.hardware import Bench
@@ -40,9 +45,36 @@ def plain_loop(specs):
 
 
 def timed(fn):
+    """Wall time and result of fn(); CPU seconds of this process and every descendant
+    (the forkserver's pool workers are its children, not ours) in `timed.cpu`, sampled
+    every 0.1 s while fn runs."""
+    seen, done = {}, threading.Event()
+    me = psutil.Process()
+
+    def sample():
+        for p in [me] + me.children(recursive=True):
+            try:
+                t = p.cpu_times()
+                seen[p.pid] = t.user + t.system
+            except psutil.Error:
+                pass
+
+    def watch():
+        while not done.wait(0.1):
+            sample()
+
+    sample()
+    start = dict(seen)
+    watcher = threading.Thread(target=watch, daemon=True)
+    watcher.start()
     t0 = time.perf_counter()
     out = fn()
-    return time.perf_counter() - t0, out
+    dt = time.perf_counter() - t0
+    sample()
+    done.set()
+    watcher.join()
+    timed.cpu = sum(v - start.get(pid, 0.0) for pid, v in seen.items())
+    return dt, out
 
 
 def main():
@@ -53,15 +85,21 @@ def main():
                                         progress=False))
     dt_loop, _ = timed(lambda: plain_loop(specs[:50]))
     dt1, one = timed(lambda: sweep.sweep(GRID, workers=1, progress=False))
+    cpu1 = timed.cpu
     dt2, two = timed(lambda: sweep.sweep(GRID, workers=2, progress=False))
+    cpu2 = timed.cpu
     scaling = dt1 / dt2
     ok = [scaling >= SCALING_TARGET and one.equals(two)]
     print(f"sweep of {n} runs of {T_END:g} s (a tenth of the paper's 25 s; a 25 s run costs "
           f"{full / 2:.2f} s here today): load average {load:.1f} on {os.cpu_count()} cores")
     print(f"  plain loop of run + summary (first 50 runs): {50 / dt_loop:.1f} runs/s")
-    print(f"  workers=1 (this process): {n / dt1:.1f} runs/s, {dt1:.1f} s")
-    print(f"  workers=2 (local pool):   {n / dt2:.1f} runs/s, {dt2:.1f} s; the same table bit for bit: "
+    print(f"  workers=1 (this process): {n / dt1:.1f} runs/s, {dt1:.1f} s wall, "
+          f"{1e3 * cpu1 / n:.1f} ms CPU per run")
+    print(f"  workers=2 (local pool):   {n / dt2:.1f} runs/s, {dt2:.1f} s wall, "
+          f"{1e3 * cpu2 / n:.1f} ms CPU per run (workers included); the same table bit for bit: "
           f"{one.equals(two)}")
+    print(f"  the pool's overhead: {1e3 * (cpu2 - cpu1) / n:+.2f} ms CPU per run; on 2 idle cores the "
+          f"wall-clock scaling would approach {2 * cpu1 / cpu2:.2f}x less the pool's start")
     print(f"  scaling 1 -> 2 workers: {scaling:.2f}x (target >= {SCALING_TARGET}x) "
           f"{'OK' if ok[-1] else 'MISSED'}")
     return ok
