@@ -326,6 +326,11 @@ def test_I2_read_in_g_m2_would_make_link_2_hundreds_of_times_lighter_than_a_rod(
     assert 0.1 < arm_checks.thin_rod_ratio(p, p.I2) < 10     # read in kg m^2: plausible
 
 
+def test_I2_read_in_g_m2_is_1_425th_of_a_rod_not_a_thousandth():
+    p = params.TABLE1
+    assert round(arm_checks.thin_rod_ratio(p, p.I2 * 1e-3)) == 425
+
+
 def test_inertia_matrix_is_positive_definite_over_the_grid(arm_model):
     assert arm_checks.inertia_eigenvalues(arm_model, 61).min() > 1e-3
 
@@ -473,6 +478,84 @@ def test_a_stiffer_pr_design_tracks_better_with_the_same_torques(ideal_runs):
     assert np.abs(fast.tau).max(axis=0) == pytest.approx(np.abs(pr.tau).max(axis=0), rel=1e-2)
 
 
+def test_pd_filtering_q_instead_of_e_doubles_the_rms_error_of_joint_1(ideal_merit):
+    from prr.control import PDG
+    of_q = metrics.tracking_figures(simulate(PDG(derivative="q")))
+    assert of_q["rms_error"][0] / ideal_merit["PD+G"]["rms_error"][0] > 2
+
+
+def test_the_rounded_delays_are_26_and_29_samples():
+    assert [r.samples for r in decay.delay_rounding()] == [26, 29]
+
+
+@pytest.mark.parametrize("joint, root", [(0, 3.670 + 52.781j), (1, 3.410 + 47.957j)])
+def test_the_printed_sign_of_38_puts_a_root_pair_in_the_right_half_plane(joint, root):
+    g = tuning.paper_pr_gains()
+    printed = QuasiPolynomial.pr(g.kP[joint], -g.kR[joint], g.T[joint])
+    top = printed.rightmost_roots(1)
+    assert top.values[0] == pytest.approx(root, abs=1e-3) and top.radius[0] < 1e-6
+    R = printed.radius(0.0)
+    assert printed.count(0.0, R, R) == 2
+    as_16 = QuasiPolynomial.pr(g.kP[joint], g.kR[joint], g.T[joint])
+    assert as_16.count(0.0, as_16.radius(0.0), as_16.radius(0.0)) == 0
+    damped = QuasiPolynomial.pr(g.kP[joint], -g.kR[joint], g.T[joint], g.damping[joint]).rightmost(1)[0]
+    assert -g.sigma[joint] / 2 < damped.real < 0      # stable with 2 delta nu, far from -sigma*
+
+
+def test_the_printed_sign_of_38_diverges_on_the_arm():
+    from prr.simulate import DivergenceError
+    with pytest.raises(DivergenceError) as info:
+        simulate(PRG(sign="(38)"))
+    assert 4.5 < info.value.t < 5.5
+    growth = simulate(PRG(sign="(38)"), t_end=4.0)
+    peaks = [metrics.window_peak(growth, a, a + 1).max() for a in (2, 3)]
+    assert peaks[1] > 10 * peaks[0]
+
+
+def test_pd_poles_with_the_filter_are_those_the_issue_quotes():
+    p300, p100 = (frequency.closed_loop_poles(Loop.pd(0, w)) for w in (300.0, 100.0))
+    assert p300 == pytest.approx([-48.96 + 36.25j, -48.96 - 36.25j, -202.07], abs=0.01)
+    assert p100 == pytest.approx([-32.73 + 78.54j, -32.73 - 78.54j, -34.53], abs=0.01)
+
+
+@pytest.mark.parametrize("joint, rates", [(0, (48.96, 32.73, 35.00)), (1, (41.89, 33.15, 31.50))])
+def test_the_filter_moves_the_pd_decay_rate_from_zeta_omega0(joint, rates):
+    got = [frequency.loop_decay_rate(Loop.pd(joint, w)) for w in (300.0, 100.0, None)]
+    assert got == pytest.approx(list(rates), abs=0.01)
+    assert got[2] == pytest.approx(params.PAPER_PD.zeta[joint] * params.PAPER_PD.omega0[joint])
+    assert got[0] > got[2] > got[1] if joint == 0 else got[0] > got[1] > got[2]
+    sampled = [frequency.loop_decay_rate(Loop.pd(joint, w), TS) for w in (300.0, 100.0)]
+    assert sampled == pytest.approx(got[:2], rel=0.1)
+
+
+@pytest.mark.parametrize("joint", [0, 1])
+def test_on_the_loops_they_close_pd_decays_ten_times_faster_than_pr(joint):
+    pd = frequency.loop_decay_rate(Loop.pd(joint, 300.0))
+    pr = frequency.loop_decay_rate(Loop.pr(joint))
+    pr_sampled = frequency.loop_decay_rate(Loop.pr(joint), TS, delay_mode="linear")
+    assert 9 < pd / pr < 11 and 0 < pr_sampled < pr
+    g = tuning.paper_pr_gains()
+    assert decay.achieved_decay_rate(g.kP[joint], g.kR[joint], g.T[joint], g.damping[joint]) == pytest.approx(g.sigma[joint])
+
+
+@pytest.fixture(scope="module")
+def tracking_bench():
+    runs = experiments.comparison(hardware.Bench.paper(), settings=(experiments.SETTINGS[0], experiments.SETTINGS[3]))
+    return {"PD+G": metrics.tracking_figures(runs["PD+G, wc = 300"]), "PR+G": metrics.tracking_figures(runs["PR+G"])}
+
+
+def test_on_the_bench_pd_torque_reaches_the_limits_and_pr_stays_below(tracking_bench):
+    limit = np.array(params.ACTUATORS.tau_max)
+    assert tracking_bench["PD+G"]["peak_torque"] == pytest.approx(limit)
+    assert np.all(tracking_bench["PR+G"]["peak_torque"] < 0.9 * limit)
+
+
+def test_on_the_bench_errors_are_several_times_the_ideal_ones(tracking_bench, ideal_merit):
+    ratio = np.array([tracking_bench[n]["peak_error"] / ideal_merit[n]["peak_error"] for n in ideal_merit])
+    assert ratio.min() > 3 and ratio.max() < 30
+    assert max(tracking_bench[n]["peak_path_error"] for n in ideal_merit) < 5e-3   # drawn x10
+
+
 # The PR controller chapter.
 
 def test_design_loop_error_falls_more_than_five_decades_in_a_quarter_second(pr_joint1):
@@ -515,6 +598,18 @@ def test_printed_sigma_is_the_rule_truncated():
     printed = [float(text) for _, _, attribute, texts in params.PRINTED_GAINS if attribute == "sigma"
                for text in texts]
     assert np.floor(sigma * 1e3) / 1e3 == pytest.approx(printed, abs=1e-12)
+
+
+@pytest.mark.parametrize("j", [0, 1])
+def test_design_promises_pr_twice_pd_but_the_closed_loops_reverse_the_order(j):
+    from prr import frequency
+    from prr.frequency import Loop
+    pr, pd = tuning.paper_pr_gains(), tuning.paper_pd_gains()
+    design_pd = pd.kD[j] / 2                       # the real part of the roots of (33), zeta < 1
+    assert 1.8 < pr.sigma[j] / design_pd < 2.2
+    closed_pd = frequency.loop_decay_rate(Loop.pd(j, params.PAPER_CUTOFF))
+    closed_pr = frequency.loop_decay_rate(Loop.pr(j))
+    assert closed_pd > 5 * closed_pr > 0
 
 
 # The instructors' chapter.
@@ -662,3 +757,77 @@ def test_simulated_pd_plateau_ratio_is_that_of_the_linear_theory(bench_claims):
     assert simulated[0] == pytest.approx(theory[0], rel=0.10)
     # joint 2: the nominal PD+G saturates the small motor, which clips its torque noise
     assert simulated[1] < theory[1] and bench_claims.summaries[PD300]["saturation"][1] > 0.01
+
+
+# --- design_charts.md ---
+# The chapter's sweep, with the chapter's grid; per (nu_1, delta) cell, over the seeds.
+
+CHART_GRID = {"bench": "paper", "t_end": 25.0, "seeds": 3,
+              "grid": {"controller": ["pd", "pr"], "nu": [[30, 27], [40, 36], [50, 45], [60, 54], [70, 63]],
+                       "delta": [0.5, 0.7, 0.9]}}
+CHART_PAPER = (50.0, 0.7)
+
+
+@pytest.fixture(scope="module")
+def chart_table():
+    from prr import sweep
+    return sweep.sweep(CHART_GRID, workers=2, progress=False)
+
+
+def chart_cells(table, measure, kind, reduce=np.median):
+    """measure per joint over the grid, shape (2, deltas, nus), reduced over the seeds."""
+    return np.stack([table.chart(f"{measure}_{j}", "nu_1", "delta_1", reduce=reduce, controller=kind)[2]
+                     for j in (1, 2)])
+
+
+def test_chart_runs_all_succeed(chart_table):
+    assert len(chart_table) == 90 and chart_table.failed() == []
+
+
+def test_pr_torque_noise_is_over_10x_below_pd_in_every_cell_for_every_seed(chart_table):
+    gap = chart_cells(chart_table, "power_above", "pd", np.min) / chart_cells(chart_table, "power_above", "pr", np.max)
+    assert gap.min() > 10
+    assert gap[0].min() > 15                                  # joint 1: about 20x at the least
+
+
+@pytest.mark.parametrize("kind", ["pd", "pr"])
+def test_torque_noise_grows_with_nu_at_every_delta(chart_table, kind):
+    noise = chart_cells(chart_table, "power_above", kind)
+    assert (np.diff(noise, axis=2) > 0).all()
+
+
+def test_pd_noise_grows_with_delta_while_pr_noise_hardly_changes(chart_table):
+    pd, pr = (chart_cells(chart_table, "power_above", kind) for kind in ("pd", "pr"))
+    assert (np.diff(pd, axis=1) > 0).all() and (pd[:, -1] / pd[:, 0]).min() > 1.5
+    assert (np.abs(pr[:, -1, :-1] / pr[:, 0, :-1] - 1) < 0.2).all()        # nu_1 <= 60
+
+
+def test_pr_tracks_joint_2_better_in_most_cells_and_pd_saturates_it(chart_table):
+    pr_wins = chart_cells(chart_table, "isi", "pr", np.max)[1] < chart_cells(chart_table, "isi", "pd", np.min)[1]
+    pd_wins = chart_cells(chart_table, "isi", "pd", np.max)[1] < chart_cells(chart_table, "isi", "pr", np.min)[1]
+    assert pr_wins.sum() >= 12 and pd_wins.sum() <= 3
+    i, k = [0.5, 0.7, 0.9].index(CHART_PAPER[1]), [30, 40, 50, 60, 70].index(CHART_PAPER[0])
+    assert pr_wins[i, k]
+    assert chart_cells(chart_table, "saturation_share", "pd")[1, i, k] > 0.1
+    assert chart_cells(chart_table, "saturation_share", "pr", np.max).max() < 0.005       # any run
+
+
+def test_pd_joint_2_isi_grows_with_delta_and_pr_falls_with_nu(chart_table):
+    pd, pr = (chart_cells(chart_table, "isi", kind)[1] for kind in ("pd", "pr"))
+    assert (np.diff(pd, axis=0) > 0).all()
+    assert (np.diff(pr[:2], axis=1) < 0).all()                # delta <= 0.7
+
+
+def test_neither_controller_tracks_joint_1_better_everywhere(chart_table):
+    pr_wins = chart_cells(chart_table, "isi", "pr", np.max)[0] < chart_cells(chart_table, "isi", "pd", np.min)[0]
+    pd_wins = chart_cells(chart_table, "isi", "pd", np.max)[0] < chart_cells(chart_table, "isi", "pr", np.min)[0]
+    assert pr_wins.sum() >= 3 and pd_wins.sum() >= 3
+
+
+def test_pr_tracks_better_than_the_paper_choice_only_at_more_torque_noise(chart_table):
+    isi, noise = chart_cells(chart_table, "isi", "pr"), chart_cells(chart_table, "power_above", "pr")
+    i, k = [0.5, 0.7, 0.9].index(CHART_PAPER[1]), [30, 40, 50, 60, 70].index(CHART_PAPER[0])
+    for j in range(2):
+        best = np.unravel_index(np.argmin(isi[j]), isi[j].shape)
+        assert best != (i, k) and isi[j][best] < 0.7 * isi[j][i, k]
+        assert noise[j][best] > 2 * noise[j][i, k]

@@ -59,3 +59,44 @@ def test_root_certificates_draws_each_disk_to_scale():
     assert len(circles) == 2 * len(split.values) == 6
     assert np.allclose(sorted(c.radius for c in circles[1::2]), sorted(split.radius))
     assert axes[0].get_xlim() == (-1.03, -0.97)
+
+
+def test_tracking_and_path_figures_draw_the_bench_run_beside_the_ideal_one():
+    from prr import experiments, hardware
+    ideal = experiments.ideal_runs(t_end=1.0)["PR+G"]
+    bench = experiments.run(hardware.Bench.paper(), hardware.Bench.paper().pr(), t_end=1.0)
+    fig = plots.joint_tracking(ideal, 2, bench=bench)
+    top_left, top_right, err_left, err_right = fig.axes
+    np.testing.assert_array_equal(err_right.lines[0].get_ydata(), 1e3 * bench.e[:, 1])
+    np.testing.assert_array_equal(top_left.lines[1].get_ydata(), ideal.q[:, 1])
+    path = plots.cartesian_path(ideal, magnify=200, bench=bench, bench_magnify=10)
+    left, right = path.axes
+    np.testing.assert_allclose(right.lines[2].get_xdata(), bench.x_ref + 10 * (bench.x - bench.x_ref))
+    assert len(plots.joint_tracking(ideal, 1).axes) == 2 and len(plots.cartesian_path(ideal).axes) == 1
+
+
+def test_arm_schematic_draws_the_links_of_table_1():
+    from prr import params
+    p = params.TABLE1
+    ax = plots.arm_schematic(p, q=(0.0, 0.0)).axes[0]
+    link1, link2 = ax.lines[2], ax.lines[3]
+    np.testing.assert_allclose(np.column_stack([link1.get_xdata(), link1.get_ydata()]), [[0, 0], [0, -p.L1]], atol=1e-15)
+    np.testing.assert_allclose(link2.get_ydata(), [-p.L1, -p.L1 - p.L2])
+    labels = {t.get_text() for t in ax.texts}
+    assert {"$L_1$", "$L_2$", "$l_1$", "$l_2$", "$q_1$", "$q_2$", "g"} <= labels
+
+
+def test_design_chart_draws_the_cells_it_is_given_and_marks_the_choice():
+    xs, ys = [30.0, 40.0, 50.0], [0.5, 0.7]
+    pd = [np.array([[1.0, 2.0, 3.0], [4.0, 5.0, np.nan]]), np.full((2, 3), 0.5)]
+    pr = [np.array([[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]), np.full((2, 3), 0.05)]
+    fig = plots.design_chart(xs, ys, {"PD+G": pd, "PR+G": pr}, "nu", "delta", "ISI", mark=(50.0, 0.7))
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == ["PD+G, joint 1", "PR+G, joint 1", "PD+G, joint 2",
+                                                 "PR+G, joint 2"]
+    np.testing.assert_array_equal(panels[1].collections[0].get_array().reshape(2, 3), pr[0])
+    assert len(panels[0].texts) == 5                    # the NaN cell is left blank
+    assert all(ax.lines[0].get_xydata().tolist() == [[50.0, 0.7]] for ax in panels)
+    # One colour scale per joint's row, from the smallest to the largest value of the row.
+    assert panels[0].collections[0].norm.vmin == panels[1].collections[0].norm.vmin == 0.1
+    assert fig._repr_png_().startswith(b"\x89PNG")
