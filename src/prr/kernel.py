@@ -57,6 +57,7 @@ Manipulators"; `prr.motor` for the drive.
 """
 from collections import namedtuple
 import math
+import weakref
 
 import numpy as np
 
@@ -332,14 +333,22 @@ def unsupported(controller, plant, measure, actuate, friction, samples):
     return None
 
 
+_TABLES = weakref.WeakKeyDictionary()
+
+
 def _table(reference, samples):
-    """The reference as one array (samples, 6): q1*, q2*, dq1*, dq2*, ddq1*, ddq2*."""
+    """The reference as one read-only array (samples, 6): q1*, q2*, dq1*, dq2*, ddq1*,
+    ddq2*, in C order as every array the loop takes (one compiled version, rows read
+    whole). A table's array is made once and kept while the table lives."""
     if type(reference) is Rest:
-        return np.zeros((samples, 6))
-    # C order, as every argument of the loop always has (one compiled version, rows read
-    # whole); the table's columns come in Fortran order.
-    return np.ascontiguousarray(np.concatenate(
-        [reference.q[:samples], reference.dq[:samples], reference.ddq[:samples]], axis=1))
+        table = np.zeros((samples, 6))
+    else:
+        table = _TABLES.get(reference)
+        if table is None:
+            table = _TABLES[reference] = np.ascontiguousarray(
+                np.concatenate([reference.q, reference.dq, reference.ddq], axis=1))
+    table.setflags(write=False)
+    return table[:samples]
 
 
 def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, friction, q_max, dq_max):
