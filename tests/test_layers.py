@@ -22,7 +22,7 @@ LAYERS = [
     ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
     ("experiments", {"experiments"}),
-    ("presentation", {"plots", "widgets", "cli", "__main__"}),
+    ("presentation", {"plots", "widgets", "tracking_explorer", "cli", "__main__"}),
 ]
 LAYER = {name: i for i, (_, names) in enumerate(LAYERS) for name in names}
 MODULES = sorted(p.stem for p in SRC.glob("*.py") if p.stem != "__init__")

@@ -321,10 +321,11 @@ def _linked_stacks(panes, values, sliders, keys, prefix=()):
     return stack, links
 
 
-def _compact_png(png):
-    """The PNG re-encoded with a 64-colour palette: a tenth of the bytes, for a page of many."""
+def _compact_png(png, colours=64):
+    """The PNG re-encoded with a palette of `colours` colours: a tenth of the bytes, for a
+    page of many (64 keep a colour map's shades; 16 are enough for line plots)."""
     out = io.BytesIO()
-    Image.open(io.BytesIO(png)).convert("RGB").quantize(64).save(out, format="PNG", optimize=True)
+    Image.open(io.BytesIO(png)).convert("RGB").quantize(colours).save(out, format="PNG", optimize=True)
     return out.getvalue()
 
 

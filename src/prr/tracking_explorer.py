@@ -1,0 +1,247 @@
+"""A static tracking explorer: PD+G beside PR+G on the test bench, precomputed on a grid.
+
+`TrackingExplorer` simulates the paper's 25 s scenario (Section V) on the bench of
+`prr.hardware.Bench.paper` (every effect on) for PD+G and PR+G at every point of a grid
+of the design parameters nu (of joint 1; joint 2 keeps the paper's ratio nu2 / nu1 =
+45 / 50), delta and kappa, when the page is built. The PR+G gains are those of
+(22)-(25), the PD+G gains those of (34)-(35) with omega0 = nu and zeta = delta, and
+PD+G's dirty derivative has the paper's cut-off omega_c = 300 rad/s. Each grid point
+becomes one pane: the errors and torques of both controllers
+(`prr.plots.TrackingDashboardFigure`) and a line with the figures of merit, the ISI
+(40) at the end of the run and the peak error of each joint. A point whose design
+admits no gains (no real triple root of (22)) or whose run diverges shows that as a
+message instead of a figure.
+
+The sliders pick a pane in the browser, as in `prr.widgets.SigmaExplorer` (a
+SelectionSlider per parameter whose ``index`` is ``jslink``-ed to nested Stack
+widgets), so they work in the static HTML book with no kernel. Nothing is
+recomputed in JavaScript.
+
+Why a grid of 3 x 4 x 3: each point costs a 25 s PR+G run and a figure (the PD+G run,
+which does not depend on kappa, is shared by the kappa of a (nu, delta)), about 0.4 s
+on a loaded core, and each pane about 25 kB of the page (a 16-colour PNG), so the
+default grid adds about 10-15 s to the book build and under 1 MB to the page;
+`MAX_POINTS` bounds a larger one.
+
+Examples
+--------
+>>> sorted(TRACKING_GRID)
+['delta', 'kappa', 'nu']
+>>> [float(x) for x in joint_nu(50.0)]
+[50.0, 45.0]
+"""
+import html
+
+from IPython.display import display
+import ipywidgets as w
+import numpy as np
+
+from . import experiments, hardware, metrics, params, plots, progressbar, tuning, validate
+from .simulate import DivergenceError
+from .widgets import _compact_png, _linked_stacks, _selection_sliders
+
+__all__ = ["TRACKING_GRID", "MAX_POINTS", "joint_nu", "tracking_runs", "TrackingExplorer",
+           "tracking_explorer"]
+
+TRACKING_GRID = {"nu": (35.0, 50.0, 65.0), "delta": (0.5, 0.7, 0.9, 1.2), "kappa": (0.0, 196.0, 400.0)}
+"""Slider positions of `tracking_explorer`; the paper's design (nu = 50, delta = 0.7,
+kappa = 196) is added to them. delta = 1.2 admits no PR+G design for most kappa: those
+panes show why."""
+
+MAX_POINTS = 200
+"""Most grid points `TrackingExplorer` precomputes (about 0.4 s and 25 kB each)."""
+
+KEYS = ("nu", "delta", "kappa")
+
+
+def joint_nu(nu):
+    """The natural frequencies of both joints for nu of joint 1: (nu, nu * 45 / 50).
+
+    Parameters
+    ----------
+    nu : float
+        nu of joint 1 in rad/s, > 0.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        (nu, nu nu2 / nu1) with the paper's nu1 = 50, nu2 = 45; exactly (50, 45) for
+        nu = 50 (the product is formed before the division).
+
+    Raises
+    ------
+    ValueError
+        If nu is not a positive number.
+    """
+    nu = float(validate.positive("nu", nu))
+    nu1, nu2 = params.PAPER_PR.nu
+    return np.array([nu, nu * nu2 / nu1])
+
+
+def tracking_runs(nu, delta, kappa, bench=None, t_end=25.0, omega_c=params.PAPER_CUTOFF):
+    """The PD+G and PR+G runs of one design on the bench.
+
+    Parameters
+    ----------
+    nu : float
+        nu of joint 1 in rad/s, > 0 (joint 2: `joint_nu`); PD+G uses omega0 = nu.
+    delta : float
+        delta of both joints, > 0; PD+G uses zeta = delta.
+    kappa : float
+        kappa of both joints in 1/s^2.
+    bench : prr.hardware.Bench, optional
+        Default `prr.hardware.Bench.paper()`.
+    t_end : float
+        Length of the runs in s; default 25 (the paper's scenario).
+    omega_c : float or None
+        Cut-off of PD+G's dirty derivative in rad/s; default the paper's 300.
+
+    Returns
+    -------
+    dict
+        "pd" and "pr" to `prr.simulate.SimulationResult`.
+
+    Raises
+    ------
+    ValueError
+        If the design admits no gains (see `prr.tuning.pr_gains`).
+    prr.simulate.DivergenceError
+        If a run leaves the simulation's bounds.
+
+    Examples
+    --------
+    >>> runs = tracking_runs(50.0, 0.7, 196.0, t_end=0.2)
+    >>> sorted(runs), runs["pr"].t[-1]
+    (['pd', 'pr'], 0.2)
+    """
+    bench = hardware.Bench.paper() if bench is None else validate.instance("bench", bench, hardware.Bench)
+    controllers = _controllers(bench, nu, delta, kappa, omega_c)
+    return dict(zip(controllers, experiments.run(bench, list(controllers.values()), t_end)))
+
+
+def _controllers(bench, nu, delta, kappa, omega_c=params.PAPER_CUTOFF):
+    """The bench's "pd" and "pr" controllers of one design (ValueError if it has no gains)."""
+    nus = joint_nu(nu)
+    return {"pd": bench.pd(omega_c, gains=tuning.pd_gains(nus, delta)),
+            "pr": bench.pr(gains=tuning.pr_gains(nus, delta, kappa))}
+
+
+class TrackingExplorer:
+    """PD+G beside PR+G on the bench, precomputed on a grid of designs, browsed by sliders.
+
+    Parameters
+    ----------
+    grid : dict, optional
+        Values for "nu" (joint 1, rad/s), "delta" and "kappa" (1/s^2); default
+        `TRACKING_GRID`. The paper's design is added.
+    t_end : float
+        Length of each run in s, > 0; default 25 (the paper's scenario).
+    dpi : int
+        Resolution of the pictures; default 72.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The sliders above the outer Stack.
+    sliders : dict of ipywidgets.SelectionSlider
+    values : dict of tuple
+        The grid, per parameter.
+    panes : dict
+        (nu, delta, kappa) to the pane widget: an ipywidgets.VBox of an HTML line and,
+        where the design works, an Image.
+    merits : dict
+        (nu, delta, kappa) to {"pd": summary, "pr": summary} with the ISI (40) at the
+        end (rad^2 s) and the peak error (rad) of each joint, or to the error message.
+
+    Raises
+    ------
+    ValueError
+        If `t_end` is not > 0, a grid value is not positive (nu, delta) or finite
+        (kappa), or the grid has more than `MAX_POINTS` points.
+
+    See Also
+    --------
+    tracking_explorer, prr.widgets.TrackingDashboard : the same runs recomputed live.
+    """
+
+    def __init__(self, grid=None, t_end=25.0, dpi=72):
+        self.t_end = float(validate.positive("t_end", t_end))
+        design = params.PAPER_PR
+        start = {"nu": design.nu[0], "delta": design.delta[0], "kappa": design.kappa[0]}
+        grid = TRACKING_GRID if grid is None else grid
+        rules = {"nu": validate.positive, "delta": validate.positive, "kappa": validate.real}
+        self.values = {k: tuple(sorted({float(rules[k](k, v)) for v in grid[k]} | {float(start[k])}))
+                       for k in KEYS}
+        points = [(nu, de, ka) for nu in self.values["nu"] for de in self.values["delta"]
+                  for ka in self.values["kappa"]]
+        validate.limit("grid", len(points), MAX_POINTS, "grid points", "prr.tracking_explorer.MAX_POINTS")
+        figure = plots.TrackingDashboardFigure(params.ACTUATORS.tau_max, dpi=int(dpi))
+        bench = hardware.Bench.paper()
+        self.panes, self.merits, self._pd_runs = {}, {}, {}
+        with progressbar.bar(len(points), "precomputing runs") as bar:
+            for point in points:
+                self.panes[point] = self._pane(figure, bench, *point)
+                bar.update(1)
+        self.sliders = _selection_sliders(self.values, start, KEYS)
+        self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders, KEYS)
+        del self._pd_runs
+        self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
+
+    def _pane(self, figure, bench, nu, delta, kappa):
+        nus = joint_nu(nu)
+        design = f"nu = {nus[0]:g}, {nus[1]:g} rad/s, delta = {delta:g}, kappa = {kappa:g} 1/s²"
+        try:
+            controllers = _controllers(bench, nu, delta, kappa)
+            # PD+G does not depend on kappa: one run serves every kappa of (nu, delta).
+            if (nu, delta) not in self._pd_runs:
+                self._pd_runs[nu, delta] = experiments.run(bench, controllers["pd"], self.t_end)
+            runs = {"pd": self._pd_runs[nu, delta], "pr": experiments.run(bench, controllers["pr"], self.t_end)}
+        except (ValueError, DivergenceError) as err:
+            self.merits[nu, delta, kappa] = str(err)
+            return w.VBox([w.HTML(f"<p style='color:#b00'><b>No figure for {design}:</b> "
+                                  f"{html.escape(str(err))}</p>")])
+        merits = {kind: {"isi": metrics.isi(run.t, run.e)[-1], "peak_error": run.peak_error()}
+                  for kind, run in runs.items()}
+        self.merits[nu, delta, kappa] = merits
+        lines = []
+        for kind, name in (("pd", "PD+G"), ("pr", "PR+G")):
+            isi, peak = 1e6 * merits[kind]["isi"], 1e3 * merits[kind]["peak_error"]
+            lines.append(f"{name}: ISI = {isi[0]:.2f}, {isi[1]:.2f} mrad² s; "
+                         f"peak |e| = {peak[0]:.2f}, {peak[1]:.2f} mrad")
+        png = figure.update(runs["pd"], runs["pr"], design)
+        # reader.js makes the hidden description the image's alt text.
+        alt = f"Tracking errors and torques of PD+G and PR+G on both joints over {self.t_end:g} s for {design}"
+        return w.VBox([w.HTML("<br>".join(lines) + f"<span class='prr-figure-alt' hidden>{alt}</span>"),
+                       w.Image(value=_compact_png(png, colours=16), format="png")])
+
+    def _ipython_display_(self):
+        display(self.widget)
+
+
+def tracking_explorer(**kwargs):
+    """The `TrackingExplorer` (display it in a notebook cell).
+
+    Parameters
+    ----------
+    **kwargs
+        Arguments of `TrackingExplorer` (grid, t_end, dpi).
+
+    Returns
+    -------
+    TrackingExplorer
+        With every run of the grid simulated and drawn (about 10 s for the default grid).
+
+    Raises
+    ------
+    ValueError
+        As `TrackingExplorer` raises.
+
+    Examples
+    --------
+    >>> explorer = tracking_explorer(grid={"nu": [50], "delta": [0.7, 1.2], "kappa": [196]}, t_end=0.5)
+    >>> sorted(explorer.panes)
+    [(50.0, 0.7, 196.0), (50.0, 1.2, 196.0)]
+    >>> isinstance(explorer.merits[50.0, 1.2, 196.0], str)
+    True
+    """
+    return TrackingExplorer(**kwargs)
