@@ -111,7 +111,7 @@ def tracking_runs(nu, delta, kappa, bench=None, t_end=25.0, omega_c=params.PAPER
     Examples
     --------
     >>> runs = tracking_runs(50.0, 0.7, 196.0, t_end=0.2)
-    >>> sorted(runs), runs["pr"].t[-1]
+    >>> sorted(runs), float(runs["pr"].t[-1])
     (['pd', 'pr'], 0.2)
     """
     bench = hardware.Bench.paper() if bench is None else validate.instance("bench", bench, hardware.Bench)
