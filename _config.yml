@@ -56,15 +56,18 @@ sphinx:
     bibtex_reference_style: author_year
     bibtex_default_style: plain
     # Served from the book (fetched by `make book` into .venv/vendor), so reading the
-    # book needs no network: MathJax 3, require.js and the ipywidgets HTML manager.
+    # book needs no network: MathJax 3 and the ipywidgets HTML manager.
     html_static_path: [.venv/vendor/static]
+    # The theme's page head without its 1.5 MB fontawesome.js (book/_templates/static).
+    templates_path: [book/_templates]
     # Without a default, pydata-sphinx-theme logs "Got invalid theme mode" on a first visit.
     html_context:
       default_mode: light
     mathjax_path: mathjax/tex-chtml.js
+    # The manager's standalone build (1.9 MB) for the built-in widgets, which are all the
+    # book uses, not require.js with the AMD build (3.7 MB) that loads custom ones.
     nb_ipywidgets_js:
-      require.js: {}
-      html-manager/embed-amd.js: {}
+      html-manager/embed.js: {}
 
 html:
   use_repository_button: false

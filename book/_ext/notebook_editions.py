@@ -406,14 +406,24 @@ class _PlainContext(_Context):
 
 def plain_notebook(source):
     """A chapter as a notebook with plain Markdown, every cell kept, no install cell:
-    what `make app` gives Voila (which shows Markdown as it is)."""
+    what `make app` gives Voila (which shows Markdown as it is). A cell the static book
+    does not run (``skip-execution``: a live dashboard) is run by Voila: the tag goes. A
+    cell tagged ``book-only`` (a precomputed explorer, which a live dashboard supersedes
+    and which would delay every visit while it precomputes) is dropped."""
     notebook = jupytext.read(source)
     renderer = _Renderer(_PlainContext(Path(source).stem), "instructor")
     cells = []
     for cell in notebook.cells:
+        if "book-only" in cell.metadata.get("tags", []):
+            continue
         if cell.cell_type == "markdown":
             cells += [nbformat.v4.new_markdown_cell(text) for _, text in renderer.markdown(cell.source)]
         else:
+            tags = [t for t in cell.metadata.get("tags", []) if t != "skip-execution"]
+            if tags:
+                cell.metadata["tags"] = tags
+            else:
+                cell.metadata.pop("tags", None)
             cells.append(cell)
     notebook.cells = cells
     return notebook

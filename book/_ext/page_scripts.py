@@ -4,17 +4,13 @@ sphinx-thebe 0.3.1 registers its inline configuration (`const THEBE_JS_URL = ...
 time Sphinx reads documents; a page that carries it twice fails in the browser with
 "Identifier 'THEBE_JS_URL' has already been declared", so repeats are dropped.
 
-The ipywidgets HTML manager, served from `_static/html-manager`, is an AMD module named
-`@jupyter-widgets/html-manager/dist/...` that finds its fonts next to its own URL; a
-require.js configuration (a global `require` set before require.js loads) maps that
-name to `_static/html-manager`. The manager also typesets widget labels with the
+The ipywidgets HTML manager, served from `_static/html-manager` (its standalone
+`embed.js`, which finds its fonts next to its own URL), typesets widget labels with the
 MathJax 2 call `MathJax.Hub.Queue`, which MathJax 3 lacks; a small shim forwards it to
 MathJax 3's `typesetPromise`.
 """
 
 WIDGETS = """
-var require = {paths: {"@jupyter-widgets/html-manager/dist":
-    document.documentElement.dataset.content_root + "_static/html-manager"}};
 document.addEventListener("DOMContentLoaded", function () {
   var mj = window.MathJax;
   if (mj && !mj.Hub && mj.startup) {

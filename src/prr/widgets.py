@@ -43,9 +43,9 @@ __all__ = ["SigmaDashboard", "sigma_dashboard", "EXPLORER_GRID", "SigmaExplorer"
            "TrackingDashboard", "tracking_dashboard", "FREQUENCY_GRID", "FrequencyExplorer",
            "frequency_explorer"]
 
-EXPLORER_GRID = {"nu": (30.0, 40.0, 50.0, 60.0, 70.0), "delta": (0.3, 0.5, 0.7, 0.9),
-                 "kappa": (0.0, 100.0, 196.0, 400.0, 800.0)}
-"""Slider positions of `sigma_explorer`; the paper's design of the joint is added to them."""
+EXPLORER_GRID = {"nu": (30.0, 50.0, 70.0), "delta": (0.3, 0.5, 0.7, 0.9), "kappa": (0.0, 196.0, 800.0)}
+"""Slider positions of `sigma_explorer`; the paper's design of the joint is added to them.
+36 pictures of about 25 kB each keep the page that holds them under 6 MB."""
 
 LABELS = {"nu": "ν natural frequency [rad/s]", "delta": "δ damping ratio",
           "kappa": "κ extra stiffness [1/s²]", "damping": "c plant damping [1/s]",
@@ -590,7 +590,7 @@ class FrequencyExplorer:
                            f"<span class='prr-figure-alt' hidden>Noise-to-torque gain of PD+G "
                            f"(omega_c = {wc:g}) and PR+G against frequency, joint {joint + 1}, for "
                            f"nu = {nu:g}, delta = {de:g}, kappa = {ka:g}</span>"),
-                    w.Image(value=_compact_png(buffer.getvalue()), format="png"),
+                    w.Image(value=_compact_png(buffer.getvalue(), colours=16), format="png"),
                 ])
                 bar.update(1)
         self.sliders = _selection_sliders(self.values, start, self.KEYS)
