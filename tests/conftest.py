@@ -72,7 +72,9 @@ class Visit:
 
     def __init__(self, browser, url):
         self.errors, self.failed, self.outside = [], [], []
+        self.sizes = {}  # URL to the bytes of its response body, for the page weight
         self.page = browser.new_page(viewport={"width": 1200, "height": 900})
+        self.page.on("requestfinished", lambda r: self.sizes.update({r.url: r.sizes()["responseBodySize"]}))
         self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))
         self.page.on("requestfailed", lambda r: self.failed.append(r.url))

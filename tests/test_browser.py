@@ -106,6 +106,96 @@ def test_static_sigma_sliders_change_the_figure(server, browser):
     assert visit.errors == [] and visit.failed == [] and visit.outside == []
 
 
+@pytest.mark.book
+def test_static_tracking_explorer_slider_changes_the_figure(server, browser):
+    """With no kernel, moving nu shows the runs prr simulated for the next nu of the grid."""
+    from prr import tracking_explorer
+
+    visit = Visit(browser, f"{server}/book/dashboards.html")
+    page = visit.page
+    try:
+        page.wait_for_selector(".widget-image", timeout=20000)
+        before = page.evaluate(VISIBLE_PANE)
+        nu_slider = page.locator(".widget-hslider").filter(has_text="natural frequency").first
+        nu_slider.locator(".noUi-handle").focus()
+        page.keyboard.press("ArrowRight")
+        page.wait_for_function(f"({VISIBLE_PANE})().images[0] !== {before['images'][0]!r}", timeout=5000)
+        after = page.evaluate(VISIBLE_PANE)
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / "tracking_explorer_after_slider.png"), full_page=True)
+    finally:
+        page.close()
+    assert len(before["images"]) == len(after["images"]) == 1
+    nus = sorted(set(tracking_explorer.TRACKING_GRID["nu"]) | {50.0})
+    runs = tracking_explorer.tracking_runs(nus[nus.index(50.0) + 1], 0.7, 196.0)
+    isi = 1e6 * tracking_explorer.metrics.isi(runs["pr"].t, runs["pr"].e)[-1]
+    expected = f"PR+G: ISI = {isi[0]:.2f}, {isi[1]:.2f} mrad² s"
+    assert any(expected in line for line in after["lines"]), (expected, after["lines"])
+    assert not any(expected in line for line in before["lines"])
+    assert visit.errors == [] and visit.failed == [] and visit.outside == []
+
+
+# Every visible control of the page's widgets: its kind and label.
+CONTROLS = """() => Array.from(document.querySelectorAll(
+    '.widget-slider, .widget-dropdown, .widget-toggle-button, .widget-checkbox, .widget-text, .widget-button'))
+  .filter(b => b.offsetParent !== null)
+  .map(b => ({kind: b.classList.contains('widget-slider') ? 'slider' : b.className,
+              label: (b.querySelector('.widget-label') || {textContent: ''}).textContent.trim()}))"""
+
+
+@pytest.mark.book
+def test_dashboards_page_has_no_widget_without_effect(server, browser):
+    """In the static book every control of the dashboards page changes what is shown."""
+    visit = Visit(browser, f"{server}/book/dashboards.html")
+    page = visit.page
+    dead, moved = [], []
+    try:
+        page.wait_for_selector(".widget-slider .noUi-handle", timeout=20000)
+        page.wait_for_timeout(500)
+        controls = page.evaluate(CONTROLS)
+        for i, control in enumerate(controls):
+            assert control["kind"] == "slider", f"a control this test cannot move: {control}"
+            before = page.evaluate(VISIBLE_PANE)
+            handle = page.locator(".widget-slider .noUi-handle").filter(visible=True).nth(i)
+            handle.focus()
+            # Towards the free end: the last position moves back.
+            key = "ArrowLeft" if handle.get_attribute("aria-valuenow") == handle.get_attribute("aria-valuemax") \
+                else "ArrowRight"
+            page.keyboard.press(key)
+            page.wait_for_timeout(500)
+            after = page.evaluate(VISIBLE_PANE)
+            (moved if after != before else dead).append(control["label"])
+    finally:
+        page.close()
+    assert len(controls) >= 3
+    assert dead == [], f"controls whose change has no effect: {dead}"
+    assert visit.errors == [] and visit.failed == [] and visit.outside == []
+
+
+PAGE_WEIGHT_LIMIT = 6e6
+"""Most bytes a page of the built book may make a reader download (HTML, scripts,
+styles, fonts, images and the widget state inline in the HTML)."""
+
+
+@pytest.mark.book
+def test_page_weight(server, browser, capsys):
+    """Every page's total transfer (response bodies, uncompressed) is printed; none above 6 MB."""
+    weights = {}
+    for name in toc_files() + ["genindex", "py-modindex", "search"]:
+        visit = Visit(browser, f"{server}/{name}.html")
+        try:
+            visit.page.wait_for_timeout(1000)  # late requests: fonts, widget images
+            weights[name] = sum(visit.sizes.values()), len(visit.sizes)
+        finally:
+            visit.page.close()
+    with capsys.disabled():
+        print("\npage weight (MB, requests):")
+        for name, (size, count) in sorted(weights.items(), key=lambda x: -x[1][0]):
+            print(f"  {size / 1e6:6.2f} MB {count:3d}  {name}")
+    heavy = {name: round(size / 1e6, 2) for name, (size, _) in weights.items() if size > PAGE_WEIGHT_LIMIT}
+    assert heavy == {}
+
+
 # What makes a page wider than the window, and source code blocks that do not fit their column.
 LAYOUT = """() => {
   const width = document.documentElement.clientWidth;
