@@ -584,3 +584,22 @@ def test_simulated_pd_plateau_ratio_is_that_of_the_linear_theory(bench_claims):
     assert simulated[0] == pytest.approx(theory[0], rel=0.10)
     # joint 2: the nominal PD+G saturates the small motor, which clips its torque noise
     assert simulated[1] < theory[1] and bench_claims.summaries[PD300]["saturation"][1] > 0.01
+
+
+# --- dashboards page ---
+def test_tracking_explorer_grid_holds_the_paper_design_and_delta_1_2_mostly_has_none():
+    """dashboards.md: the explorer's grid holds the paper's design exactly (nu = 50 and 45,
+    delta = 0.7, kappa = 196), and with delta = 1.2 most kappa of the grid admit no PR+G
+    design (no real triple root of (22))."""
+    from prr import params
+    from prr.tracking_explorer import TRACKING_GRID, joint_nu
+    assert 50.0 in TRACKING_GRID["nu"] and 0.7 in TRACKING_GRID["delta"] and 196.0 in TRACKING_GRID["kappa"]
+    assert tuple(joint_nu(50.0)) == params.PAPER_PR.nu
+    failing = []
+    for nu in TRACKING_GRID["nu"]:
+        for kappa in TRACKING_GRID["kappa"]:
+            try:
+                tuning.pr_gains(joint_nu(nu), 1.2, kappa)
+            except ValueError:
+                failing.append((nu, kappa))
+    assert len(failing) > len(TRACKING_GRID["nu"]) * len(TRACKING_GRID["kappa"]) / 2
