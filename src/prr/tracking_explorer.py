@@ -38,7 +38,7 @@ import numpy as np
 
 from . import experiments, hardware, metrics, params, plots, progressbar, tuning, validate
 from .simulate import DivergenceError
-from .widgets import _compact_png, _linked_stacks, _selection_sliders
+from .widgets import _Shared, _compact_png, _linked_stacks, _selection_sliders
 
 __all__ = ["TRACKING_GRID", "MAX_POINTS", "joint_nu", "tracking_runs", "TrackingExplorer",
            "tracking_explorer"]
@@ -177,13 +177,14 @@ class TrackingExplorer:
         validate.limit("grid", len(points), MAX_POINTS, "grid points", "prr.tracking_explorer.MAX_POINTS")
         figure = plots.TrackingDashboardFigure(params.ACTUATORS.tau_max, dpi=int(dpi))
         bench = hardware.Bench.paper()
-        self.panes, self.merits, self._pd_runs = {}, {}, {}
+        self.panes, self.merits, self._pd_runs, self._shared = {}, {}, {}, _Shared()
         with progressbar.bar(len(points), "precomputing runs") as bar:
             for point in points:
                 self.panes[point] = self._pane(figure, bench, *point)
                 bar.update(1)
         self.sliders = _selection_sliders(self.values, start, KEYS)
-        self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders, KEYS)
+        self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders, KEYS,
+                                                layout=self._shared.layout)
         del self._pd_runs
         self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
 
@@ -198,8 +199,8 @@ class TrackingExplorer:
             runs = {"pd": self._pd_runs[nu, delta], "pr": experiments.run(bench, controllers["pr"], self.t_end)}
         except (ValueError, DivergenceError) as err:
             self.merits[nu, delta, kappa] = str(err)
-            return w.VBox([w.HTML(f"<p style='color:#b00'><b>No figure for {design}:</b> "
-                                  f"{html.escape(str(err))}</p>")])
+            return self._shared.pane(f"<p style='color:#b00'><b>No figure for {design}:</b> "
+                                     f"{html.escape(str(err))}</p>")
         merits = {kind: {"isi": metrics.isi(run.t, run.e)[-1], "peak_error": run.peak_error()}
                   for kind, run in runs.items()}
         self.merits[nu, delta, kappa] = merits
@@ -211,8 +212,8 @@ class TrackingExplorer:
         png = figure.update(runs["pd"], runs["pr"], design)
         # reader.js makes the hidden description the image's alt text.
         alt = f"Tracking errors and torques of PD+G and PR+G on both joints over {self.t_end:g} s for {design}"
-        return w.VBox([w.HTML("<br>".join(lines) + f"<span class='prr-figure-alt' hidden>{alt}</span>"),
-                       w.Image(value=_compact_png(png, colours=16), format="png")])
+        return self._shared.pane("<br>".join(lines) + f"<span class='prr-figure-alt' hidden>{alt}</span>",
+                                 _compact_png(png, colours=16))
 
     def _ipython_display_(self):
         display(self.widget)

@@ -43,9 +43,9 @@ __all__ = ["SigmaDashboard", "sigma_dashboard", "EXPLORER_GRID", "SigmaExplorer"
            "TrackingDashboard", "tracking_dashboard", "FREQUENCY_GRID", "FrequencyExplorer",
            "frequency_explorer"]
 
-EXPLORER_GRID = {"nu": (30.0, 50.0, 70.0), "delta": (0.3, 0.5, 0.7, 0.9), "kappa": (0.0, 196.0, 800.0)}
+EXPLORER_GRID = {"nu": (30.0, 50.0, 70.0), "delta": (0.3, 0.7, 0.9), "kappa": (0.0, 196.0, 800.0)}
 """Slider positions of `sigma_explorer`; the paper's design of the joint is added to them.
-36 pictures of about 25 kB each keep the page that holds them under 6 MB."""
+27 pictures of about 25 kB each keep the page that holds them under 6 MB."""
 
 LABELS = {"nu": "ν natural frequency [rad/s]", "delta": "δ damping ratio",
           "kappa": "κ extra stiffness [1/s²]", "damping": "c plant damping [1/s]",
@@ -244,7 +244,7 @@ class SigmaExplorer:
         self.values = {k: tuple(sorted(set(map(float, grid[k])) | {float(start[k])})) for k in start}
         dashboard = SigmaDashboard(joint, dpi=dpi)
         n_nu, n_delta, n_kappa = (len(self.values[k]) for k in ("nu", "delta", "kappa"))
-        self.panes = {}
+        self.panes, shared = {}, _Shared()
         with progressbar.bar(n_nu * n_delta * n_kappa, "precomputing pictures") as bar:
             for nu in self.values["nu"]:
                 for delta in self.values["delta"]:
@@ -252,15 +252,16 @@ class SigmaExplorer:
                         if dashboard.update(nu, delta, kappa) is None:
                             raise ValueError(f"grid point nu = {nu:g}, delta = {delta:g}, kappa = {kappa:g} "
                                              f"admits no real triple root: {dashboard.label.value}")
-                        self.panes[nu, delta, kappa] = w.VBox([
-                            w.HTML(dashboard.label.value),
-                            w.Image(value=_compact_png(dashboard.image.value), format="png"),
-                        ])
+                        self.panes[nu, delta, kappa] = shared.pane(dashboard.label.value,
+                                                                   _compact_png(dashboard.image.value))
                         bar.update(1)
+        # The dashboard that drew the panes is not shown: its full-colour picture would
+        # only weigh on the page's widget state.
+        dashboard.image.value = b""
 
         self.sliders = _selection_sliders(self.values, start, ("nu", "delta", "kappa"))
         self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders,
-                                                ("nu", "delta", "kappa"))
+                                                ("nu", "delta", "kappa"), layout=shared.layout)
         self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
 
     def _ipython_display_(self):
@@ -303,22 +304,38 @@ def _selection_sliders(values, start, keys):
             for k in keys}
 
 
-def _linked_stacks(panes, values, sliders, keys, prefix=()):
+def _linked_stacks(panes, values, sliders, keys, prefix=(), layout=None):
     """Nested Stacks over the values of `keys` (outermost first) around ``panes[values]``,
     each level's selected pane linked in the browser to its slider (``jslink``), so the
-    sliders work in a static page. Returns the outer Stack and the links."""
+    sliders work in a static page. The Stacks share `layout` if given. Returns the outer
+    Stack and the links."""
     key, links = keys[0], []
     if len(keys) == 1:
         children = [panes[prefix + (v,)] for v in values[key]]
     else:
         children = []
         for v in values[key]:
-            child, inner = _linked_stacks(panes, values, sliders, keys[1:], prefix + (v,))
+            child, inner = _linked_stacks(panes, values, sliders, keys[1:], prefix + (v,), layout)
             children.append(child)
             links += inner
-    stack = w.Stack(children, selected_index=sliders[key].index)
+    stack = w.Stack(children, selected_index=sliders[key].index, **({} if layout is None else {"layout": layout}))
     links.append(w.jslink((sliders[key], "index"), (stack, "selected_index")))
     return stack, links
+
+
+class _Shared:
+    """One Layout and one HTMLStyle for every pane of an explorer: the page's widget state
+    then holds one model of each, not one per widget (about 1 kB each, 4 per pane)."""
+
+    def __init__(self):
+        self.layout, self.style = w.Layout(), w.widgets.widget_string.HTMLStyle()
+
+    def pane(self, line, png=None):
+        """A pane: the HTML `line` above the PNG picture `png`, if any."""
+        children = [w.HTML(line, layout=self.layout, style=self.style)]
+        if png is not None:
+            children.append(w.Image(value=png, format="png", layout=self.layout))
+        return w.VBox(children, layout=self.layout)
 
 
 def _compact_png(png, colours=64):
@@ -567,7 +584,7 @@ class FrequencyExplorer:
         grid = FREQUENCY_GRID if grid is None else grid
         self.values = {k: tuple(sorted(set(map(float, grid[k])) | {float(start[k])})) for k in self.KEYS}
         f = np.geomspace(1.0, 499.0, 400)
-        self.panes = {}
+        self.panes, shared = {}, _Shared()
         points = [(wc, nu, de, ka) for wc in self.values["omega_c"] for nu in self.values["nu"]
                   for de in self.values["delta"] for ka in self.values["kappa"]]
         with progressbar.bar(len(points), "precomputing responses") as bar:
@@ -581,20 +598,20 @@ class FrequencyExplorer:
                 ratio = frequency.noise_gain_ratio(pd, pr)
                 buffer = io.BytesIO()
                 fig.savefig(buffer, format="png", dpi=dpi)
-                self.panes[wc, nu, de, ka] = w.VBox([
-                    w.HTML(f"PD+G: k<sub>P</sub> = {pd.kP:.0f}, k<sub>D</sub> = {pd.kD:.0f}, "
-                           f"plateau {frequency.plateau(pd):.0f}; PR+G: k<sub>P</sub> = {pr.kP:.0f}, "
-                           f"k<sub>R</sub> = {pr.kR:.0f}, T = {1e3 * pr.T:.1f} ms; "
-                           f"noise-gain ratio {ratio:.1f}"
-                           # reader.js makes this hidden description the image's alt text
-                           f"<span class='prr-figure-alt' hidden>Noise-to-torque gain of PD+G "
-                           f"(omega_c = {wc:g}) and PR+G against frequency, joint {joint + 1}, for "
-                           f"nu = {nu:g}, delta = {de:g}, kappa = {ka:g}</span>"),
-                    w.Image(value=_compact_png(buffer.getvalue(), colours=16), format="png"),
-                ])
+                self.panes[wc, nu, de, ka] = shared.pane(
+                    f"PD+G: k<sub>P</sub> = {pd.kP:.0f}, k<sub>D</sub> = {pd.kD:.0f}, "
+                    f"plateau {frequency.plateau(pd):.0f}; PR+G: k<sub>P</sub> = {pr.kP:.0f}, "
+                    f"k<sub>R</sub> = {pr.kR:.0f}, T = {1e3 * pr.T:.1f} ms; "
+                    f"noise-gain ratio {ratio:.1f}"
+                    # reader.js makes this hidden description the image's alt text
+                    f"<span class='prr-figure-alt' hidden>Noise-to-torque gain of PD+G "
+                    f"(omega_c = {wc:g}) and PR+G against frequency, joint {joint + 1}, for "
+                    f"nu = {nu:g}, delta = {de:g}, kappa = {ka:g}</span>",
+                    _compact_png(buffer.getvalue(), colours=16))
                 bar.update(1)
         self.sliders = _selection_sliders(self.values, start, self.KEYS)
-        self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders, self.KEYS)
+        self.stack, self.links = _linked_stacks(self.panes, self.values, self.sliders, self.KEYS,
+                                                layout=shared.layout)
         self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
 
     def _ipython_display_(self):
