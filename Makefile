@@ -36,17 +36,15 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --editable .
 	touch $@
 
-# JavaScript the built pages load (MathJax, require.js, the widget manager) is fetched
-# from the npm registry at build time and served from the book itself, never committed.
+# JavaScript the built pages load (MathJax, the widget manager) is fetched from the npm
+# registry at build time and served from the book itself, never committed.
 VENDOR  := $(VENV)/vendor
-NPM_PKGS := mathjax@3.2.2 requirejs@2.3.7 @jupyter-widgets/html-manager@1.0.15
+NPM_PKGS := mathjax@3.2.2 @jupyter-widgets/html-manager@1.0.15
 $(VENDOR)/.fetched: Makefile
 	@$(call need,npm,npm)
 	rm -rf $(VENDOR) && mkdir -p $(VENDOR)/packs $(VENDOR)/static
 	cd $(VENDOR)/packs && npm pack --silent $(NPM_PKGS) >/dev/null
 	tar -xzf $(VENDOR)/packs/mathjax-*.tgz -C $(VENDOR)/packs && mv $(VENDOR)/packs/package/es5 $(VENDOR)/static/mathjax
-	rm -rf $(VENDOR)/packs/package && tar -xzf $(VENDOR)/packs/requirejs-*.tgz -C $(VENDOR)/packs
-	mv $(VENDOR)/packs/package/require.js $(VENDOR)/static/require.js
 	rm -rf $(VENDOR)/packs/package && tar -xzf $(VENDOR)/packs/jupyter-widgets-html-manager-*.tgz -C $(VENDOR)/packs
 	mv $(VENDOR)/packs/package/dist $(VENDOR)/static/html-manager
 	rm -rf $(VENDOR)/packs
