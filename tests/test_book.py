@@ -82,7 +82,9 @@ def test_chapter_downloads_as_ipynb_and_md(built, name):
         assert f'_sources/{name}{suffix}"' in page
         assert (HTML / "_sources" / f"{name}{suffix}").is_file()
     notebook = nbformat.read(HTML / "_sources" / f"{name}.ipynb", as_version=4)
-    code = [c for c in notebook.cells if c.cell_type == "code"]
+    # Executed, but for a live dashboard's cell, which only a kernel shown to a reader runs.
+    code = [c for c in notebook.cells if c.cell_type == "code"
+            and "skip-execution" not in c.metadata.get("tags", [])]
     assert code and all(c.get("execution_count") for c in code), stem
 
 
