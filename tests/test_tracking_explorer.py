@@ -71,6 +71,12 @@ def test_grid_too_large_is_refused_before_any_run():
         TrackingExplorer(grid=SMALL, t_end=0.0)
     with pytest.raises(ValueError, match="delta"):
         TrackingExplorer(grid={**SMALL, "delta": [-0.5]}, t_end=0.1)
+    with pytest.raises(ValueError, match="kappa"):
+        TrackingExplorer(grid={**SMALL, "kappa": [float("nan")]}, t_end=0.1)
+    with pytest.raises(ValueError, match="grid"):
+        TrackingExplorer(grid={"nu": [50.0], "delta": [0.7]}, t_end=0.1)
+    with pytest.raises(ValueError, match="grid"):
+        TrackingExplorer(grid={**SMALL, "kappa": []}, t_end=0.1)
 
 
 def test_default_grid_holds_the_papers_values():

@@ -156,8 +156,9 @@ class TrackingExplorer:
     Raises
     ------
     ValueError
-        If `t_end` is not > 0, a grid value is not positive (nu, delta) or finite
-        (kappa), or the grid has more than `MAX_POINTS` points.
+        If `t_end` is not > 0, the grid does not give values for exactly nu, delta and
+        kappa, a grid value is not positive (nu, delta) or finite (kappa), or the grid
+        has more than `MAX_POINTS` points.
 
     See Also
     --------
@@ -169,6 +170,8 @@ class TrackingExplorer:
         design = params.PAPER_PR
         start = {"nu": design.nu[0], "delta": design.delta[0], "kappa": design.kappa[0]}
         grid = TRACKING_GRID if grid is None else grid
+        if not isinstance(grid, dict) or sorted(grid) != sorted(KEYS) or not all(len(grid[k]) for k in KEYS):
+            raise ValueError(f"grid must be a dict of non-empty value lists for exactly {KEYS}, got {grid!r}")
         rules = {"nu": validate.positive, "delta": validate.positive, "kappa": validate.real}
         self.values = {k: tuple(sorted({float(rules[k](k, v)) for v in grid[k]} | {float(start[k])}))
                        for k in KEYS}
