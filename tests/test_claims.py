@@ -831,3 +831,22 @@ def test_pr_tracks_better_than_the_paper_choice_only_at_more_torque_noise(chart_
         best = np.unravel_index(np.argmin(isi[j]), isi[j].shape)
         assert best != (i, k) and isi[j][best] < 0.7 * isi[j][i, k]
         assert noise[j][best] > 2 * noise[j][i, k]
+
+
+# --- dashboards page ---
+def test_tracking_explorer_grid_holds_the_paper_design_and_delta_1_2_mostly_has_none():
+    """dashboards.md: the explorer's grid holds the paper's design exactly (nu = 50 and 45,
+    delta = 0.7, kappa = 196), and with delta = 1.2 most kappa of the grid admit no PR+G
+    design (no real triple root of (22))."""
+    from prr import params
+    from prr.tracking_explorer import TRACKING_GRID, joint_nu
+    assert 50.0 in TRACKING_GRID["nu"] and 0.7 in TRACKING_GRID["delta"] and 196.0 in TRACKING_GRID["kappa"]
+    assert tuple(joint_nu(50.0)) == params.PAPER_PR.nu
+    failing = []
+    for nu in TRACKING_GRID["nu"]:
+        for kappa in TRACKING_GRID["kappa"]:
+            try:
+                tuning.pr_gains(joint_nu(nu), 1.2, kappa)
+            except ValueError:
+                failing.append((nu, kappa))
+    assert len(failing) > len(TRACKING_GRID["nu"]) * len(TRACKING_GRID["kappa"]) / 2
