@@ -233,7 +233,8 @@ def cpu_seconds(pid):
 @pytest.mark.parametrize("workers", ["1", "2"])
 def test_ctrl_c_stops_a_sweep_cleanly_with_no_file(tmp_path, workers):
     path = tmp_path / "grid.json"
-    path.write_text(json.dumps({"grid": {"nu": list(range(40, 80))}}))     # 40 runs of 25 s
+    # 2,000 runs of 25 s: a minute even compiled (prr.kernel), so Ctrl-C comes mid-sweep.
+    path.write_text(json.dumps({"grid": {"nu": list(range(40, 80))}, "seeds": 50}))
     out = tmp_path / "results.csv"
     with subprocess.Popen([PRR, "sweep", str(path), "--out", str(out), "--workers", workers],
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
