@@ -825,14 +825,15 @@ class TrackingDashboardFigure:
                 for sign in (1, -1):
                     axes[1, j].axhline(sign * tau_max[j], color="0.4", ls=":", lw=1)
                 axes[1, j].set_xlabel("t [s]")
-            axes[0, 0].legend(loc="upper right")
+            legend = axes[0, 0].legend(loc="upper right")
             self.title = fig.suptitle(" ", fontsize=10)
             fig.canvas.draw()
             fig.set_layout_engine("none")  # laid out once: redraws keep it and are faster
         self.figure, self.axes = fig, axes
         self.tau_max = tuple(tau_max)
-        # The lines and the title are drawn over a saved background of everything else.
-        self._animated = [*self.lines.values(), self.title]
+        # The lines, then the legend over them and the title, are drawn over a saved
+        # background of everything else.
+        self._animated = [*self.lines.values(), legend, self.title]
         for artist in self._animated:
             artist.set_animated(True)
         self._background = None
