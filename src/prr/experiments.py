@@ -44,7 +44,7 @@ SETTINGS = (("PD+G, wc = 300", "pd", 300.0), ("PD+G, wc = 100", "pd", 100.0),
 """The four controller settings of Section V's comparison: (label, controller, omega_c)."""
 
 
-def run(bench, controller, t_end=25.0, **kwargs):
+def run(bench, controller, t_end=25.0, damping=None, **kwargs):
     """Simulate one controller, or a list of them, on a bench.
 
     Parameters
@@ -55,8 +55,13 @@ def run(bench, controller, t_end=25.0, **kwargs):
         One controller gives one run; a list gives a batch (`prr.simulate.simulate_batch`).
     t_end : float
         Length of each run in s.
+    damping : sequence of 2 float, optional
+        A plant damping added to the bench's friction, as fractions (>= 0) of the
+        design's 2 delta nu per joint: `prr.hardware.LoopDamping` with
+        c_i = damping_i x 2 delta_i nu_i of `prr.tuning.paper_pr_gains()`.
     **kwargs
-        Passed to `prr.simulate.simulate` or `simulate_batch` (e.g. ``plant=``, ``q0=``).
+        Passed to `prr.simulate.simulate` or `simulate_batch` (e.g. ``plant=``, ``q0=``,
+        ``workers=`` for a batch).
 
     Returns
     -------
@@ -70,6 +75,10 @@ def run(bench, controller, t_end=25.0, **kwargs):
     if not isinstance(bench, Bench):
         raise TypeError(f"bench must be a prr.hardware.Bench, got {bench!r}")
     seams = bench.seams()
+    if damping is not None:
+        c = np.multiply(validate.joint_pair("damping", damping, validate.nonnegative),
+                        tuning.paper_pr_gains().damping)
+        seams["friction"] = _DampedFriction(seams["friction"], LoopDamping(c, kwargs.get("plant")))
     batch = isinstance(controller, (list, tuple))
     if batch:
         runs = simulate_batch(list(controller), t_end, **seams, **kwargs)
@@ -80,7 +89,23 @@ def run(bench, controller, t_end=25.0, **kwargs):
     return runs if batch else runs[0]
 
 
-def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
+class _DampedFriction:
+    """The friction seam: the bench's friction (or none) plus a `LoopDamping`."""
+
+    needs_q = True
+
+    def __init__(self, friction, damping):
+        self.friction, self.damping = friction, damping
+
+    def __call__(self, dq1, dq2, q1, q2):
+        f1, f2 = self.damping(dq1, dq2, q1, q2)
+        if self.friction is None:
+            return f1, f2
+        g1, g2 = self.friction(dq1, dq2)
+        return f1 + g1, f2 + g2
+
+
+def comparison(bench=None, t_end=25.0, settings=SETTINGS, damping=None, workers=1, **kwargs):
     """Run the controller settings of Section V's comparison on a bench.
 
     Parameters
@@ -115,7 +140,7 @@ def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
             controllers.append(bench.pr(**kwargs))
         else:
             raise ValueError(f"controller kind must be 'pd' or 'pr', got {kind!r}")
-    runs = run(bench, controllers, t_end)
+    runs = run(bench, controllers, t_end, damping=damping, workers=workers)
     return dict(zip([s[0] for s in settings], runs))
 
 
