@@ -21,7 +21,7 @@ LAYERS = [
     ("robot", {"arm", "arm_checks", "trajectory", "bounds"}),
     ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
-    ("experiments", {"experiments"}),
+    ("experiments", {"experiments", "statistics", "sensitivity"}),
     ("presentation", {"plots", "widgets", "cli", "__main__"}),
 ]
 LAYER = {name: i for i, (_, names) in enumerate(LAYERS) for name in names}

@@ -117,6 +117,11 @@ def comparison(bench=None, t_end=25.0, settings=SETTINGS, damping=None, workers=
     settings : sequence of (label, kind, omega_c)
         kind "pd" or "pr"; default `SETTINGS` (PD+G with omega_c = 300, 100, no filter;
         PR+G).
+    damping : sequence of 2 float, optional
+        A plant damping added to the bench's, as fractions of 2 delta nu (see `run`).
+    workers : int
+        Processes sharing the runs (`prr.simulate.simulate_batch`), >= 1; the results do
+        not depend on it.
     **kwargs
         Passed to the controllers (e.g. ``model=arm.scaled(1.2)``).
 

@@ -199,7 +199,7 @@ def verdict(a, b, relation="less", paired=False, level=LEVEL):
 
     Examples
     --------
-    >>> verdict([1.0, 2.0, 3.0], [2.5, 3.5, 4.5], "similar")
+    >>> verdict([1.0, 2.0, 3.0], [1.5, 2.5, 3.5], "similar")
     'confirmed'
     >>> verdict([1.0, 2.0, 3.0], [1.5, 2.5, 3.5], paired=True)
     'confirmed'
@@ -356,7 +356,7 @@ def seed_spread(bench=None, seeds=SEEDS, settings=SETTINGS, t_end=25.0, damping=
 
     Examples
     --------
-    >>> s = seed_spread(seeds=2, settings=SETTINGS[2:], t_end=0.5)
+    >>> s = seed_spread(seeds=2, settings=SETTINGS[2:], t_end=1.5)
     >>> s.seeds, s.values["isi"]["PR+G"].shape
     ((0, 1), (2, 2))
     """
