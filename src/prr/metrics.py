@@ -149,6 +149,9 @@ def spectrum(x, sample_time, segment=1024):
     if x.ndim not in (1, 2) or not np.all(np.isfinite(x)):
         raise ValueError(f"x must be a finite array of shape (n,) or (n, joints), got shape {x.shape}")
     segment = validate.integer("segment", segment, low=8, high=x.shape[0])
+    # One memory layout (each column contiguous): the FFT's last bits depend on it, and a
+    # run's arrays are strided views here but contiguous copies after a worker process.
+    x = np.asfortranarray(x)
     return signal.welch(x, fs=1.0 / Ts, window="hann", nperseg=int(segment), detrend="constant",
                         scaling="density", axis=0)
 
