@@ -51,7 +51,8 @@ from . import experiments, metrics, validate
 from .experiments import SETTINGS
 from .hardware import Bench
 
-__all__ = ["SEEDS", "SENSITIVITY_SEEDS", "LEVEL", "MAX_RUNS", "VERDICTS", "MEASURES", "Interval",
+__all__ = ["SEEDS", "SENSITIVITY_SEEDS", "LEVEL", "MAX_RUNS", "VERDICTS", "MEASURES", "UNITS",
+           "SYMBOLS", "Interval", "formatted",
            "interval", "verdict", "SeedSpread", "seed_spread", "Claim", "CLAIMS", "ClaimCheck",
            "check"]
 
@@ -70,6 +71,15 @@ MEASURES = ("isi", "peak_error", "tau_rms", "power_above", "peak_hz", "saturatio
 """The per-seed quantities of a `SeedSpread`: those of `prr.metrics.summary`, then those
 of `prr.experiments.comparison_claims` (``power_ratio`` for the PD+G settings only)."""
 RELATIONS = ("less", "greater", "similar")
+UNITS = {"isi": (1e6, "10⁻⁶ rad² s", "f", 2), "peak_error": (1e3, "mrad", "f", 2),
+         "tau_rms": (1.0, "N m", "f", 3), "power_above": (1.0, "N² m²", "e", 2),
+         "peak_hz": (1.0, "Hz", "f", 0), "saturation": (100.0, "% of time", "f", 1),
+         "low_share": (100.0, "% below 10 Hz", "f", 1), "plateau": (1.0, "N² m²/Hz", "e", 2),
+         "ripple": (1e3, "mrad", "f", 4), "power_ratio": (1.0, "", "f", 0)}
+"""How the book shows each measure: (scale, unit after scaling, style, digits) for
+`Interval.text`."""
+SYMBOLS = {"less": "<", "greater": ">", "similar": "≈"}
+"""The sign of each relation of a `Claim`."""
 
 
 @dataclass(frozen=True)
@@ -97,7 +107,7 @@ class Interval:
     level: float
     n: int
 
-    def text(self, scale=1.0, digits=2):
+    def text(self, scale=1.0, digits=2, style="f"):
         """The interval as ``median [low, high]``, each times `scale`.
 
         Parameters
@@ -105,7 +115,9 @@ class Interval:
         scale : float
             Factor applied to the three numbers (e.g. 1e3 for mrad).
         digits : int
-            Digits after the decimal point, >= 0.
+            Digits after the decimal point ("f", "e") or significant digits ("g"), >= 0.
+        style : {"f", "e", "g"}
+            Python's fixed, exponent or general format.
 
         Returns
         -------
@@ -115,13 +127,15 @@ class Interval:
         Raises
         ------
         ValueError
-            If the interval holds more than one value per end, or `digits` is negative.
+            If the interval holds more than one value per end, `digits` is negative or
+            `style` unknown.
         """
         digits = validate.integer("digits", digits, low=0)
+        style = validate.choice("style", style, ("f", "e", "g"))
         if np.ndim(self.median):
             raise ValueError("text needs an interval of one quantity; select a joint first")
         m, lo, hi = (scale * float(v) for v in (self.median, self.low, self.high))
-        return f"{m:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
+        return f"{m:.{digits}{style}} [{lo:.{digits}{style}}, {hi:.{digits}{style}}]"
 
 
 def interval(values, level=LEVEL):
@@ -160,6 +174,36 @@ def interval(values, level=LEVEL):
     if v.ndim == 1:
         m, lo, hi = float(m), float(lo), float(hi)
     return Interval(m, lo, hi, level, v.shape[0])
+
+
+def formatted(one, measure):
+    """An interval of a measure as the book shows it (`UNITS`), e.g. ``21.15 [20.27, 21.62]``.
+
+    Parameters
+    ----------
+    one : Interval
+        Of one quantity (one joint).
+    measure : str
+        A key of `UNITS`.
+
+    Returns
+    -------
+    str
+        ``median [5 %, 95 %]`` in the unit of `UNITS`.
+
+    Raises
+    ------
+    ValueError
+        If `measure` is unknown, or as `Interval.text` raises.
+
+    Examples
+    --------
+    >>> formatted(interval([1e-3, 2e-3, 3e-3]), "peak_error")
+    '2.00 [1.10, 2.90]'
+    """
+    measure = validate.choice("measure", measure, tuple(UNITS))
+    scale, _, style, digits = UNITS[measure]
+    return validate.instance("one", one, Interval).text(scale, digits, style)
 
 
 def _sample(name, values):
@@ -417,6 +461,15 @@ class Claim:
     relation: str
     b: str
     joint: int
+
+    def statement(self):
+        """The comparison in a line, e.g. ``isi: PD+G, wc = 100 < PR+G``.
+
+        Returns
+        -------
+        str
+        """
+        return f"{self.measure}: {self.a} {SYMBOLS[self.relation]} {self.b}"
 
 
 def _claims():
