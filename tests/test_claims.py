@@ -6,7 +6,7 @@ import pytest
 
 from conftest import ROOT
 from prr import (arm_checks, crossing, decay, error_dynamics, experiments, frequency, hardware,
-                 metrics, pages, params, regions, tuning)
+                 metrics, pages, params, regions, sensitivity, statistics, tuning)
 from prr.arm import TwoLinkArm
 from prr.control import PRG
 from prr.frequency import Loop
@@ -32,12 +32,6 @@ def bench_effects_summaries():
     """hardware.md: each effect alone (and all), PD+G (omega_c = 300) and PR+G."""
     alone = experiments.effects_one_at_a_time(settings=BENCH_PAIR)
     return {effect: metrics.summaries(runs) for effect, runs in alone.items()}
-
-
-@pytest.fixture(scope="module")
-def bench_claims():
-    """comparison.md: the four settings on the full bench and their claim quantities."""
-    return experiments.comparison_claims(experiments.comparison())
 
 
 @pytest.fixture(scope="module")
@@ -74,37 +68,132 @@ def test_encoder_alone_costs_pr_more_peak_error_than_pd_on_joint_1(bench_effects
     assert s[BENCH_PR]["peak_error"][0] > s[BENCH_PD]["peak_error"][0]
 
 
-# comparison.md, "The paper's claims, checked"
-
-def test_pd_with_wc_100_has_a_smaller_isi_than_pr_on_both_joints(bench_claims):
-    s = bench_claims.summaries
-    assert np.all(np.array(s[PD100]["isi"]) < s[PR]["isi"])
-
-
-def test_nominal_pd_ties_pr_on_joint_1_and_has_a_larger_isi_on_joint_2(bench_claims):
-    s = bench_claims.summaries
-    assert abs(s[PD300]["isi"][0] / s[PR]["isi"][0] - 1) < 0.1 and s[PD300]["isi"][1] > s[PR]["isi"][1]
-
-
-def test_pr_torque_power_above_10hz_is_10x_below_every_pd_setting(bench_claims):
-    assert set(bench_claims.power_ratio) == {PD300, PD100, PDRAW}
-    assert all(np.all(ratio > 10) for ratio in bench_claims.power_ratio.values())
-
-
-def test_pr_torque_is_over_80_percent_below_10hz_and_more_so_than_the_best_pd(bench_claims):
-    low = bench_claims.low_share
-    assert np.all(low[PR] > 0.8) and np.all(low[PR] > low[PD100])
+# comparison.md, "Statistics over noise seeds" and "The paper's claims, checked": each
+# verdict of the claims table, from the chapter's statistics (prr.statistics.SEEDS seeds).
+CONFIRMED, CONTRADICTED, OPEN = statistics.VERDICTS
+CLAIM_VERDICTS = {
+    "isi_pd300_less_pr_1": OPEN, "isi_pd300_less_pr_2": CONTRADICTED,
+    "isi_pd100_less_pr_1": CONFIRMED, "isi_pd100_less_pr_2": CONFIRMED,
+    **{f"power_above_pr_less_{k}_{j}": CONFIRMED for k in ("pd300", "pd100", "pdraw") for j in (1, 2)},
+    **{f"low_share_pr_greater_{k}_{j}": CONFIRMED for k in ("pd300", "pd100") for j in (1, 2)},
+    **{f"{m}_pd100_less_pd300_{j}": CONFIRMED for m in ("peak_hz", "plateau") for j in (1, 2)},
+    **{f"{m}_pd300_less_pdraw_{j}": CONFIRMED for m in ("power_above", "isi") for j in (1, 2)},
+    "ripple_pr_less_pd300_1": CONTRADICTED, "ripple_pr_less_pd100_1": CONTRADICTED,
+    "isi_pd300_similar_pd100_1": CONTRADICTED, "isi_pd300_similar_pd100_2": CONTRADICTED,
+    "isi_pr_similar_pd300_1": OPEN, "isi_pr_similar_pd300_2": CONTRADICTED,
+}
 
 
-@pytest.mark.parametrize("measure", ["isi", "power_above", "saturation", "peak_error"])
-def test_unfiltered_pd_is_worst_of_all_four_on_both_joints(bench_claims, measure):
-    s = bench_claims.summaries
-    for j in range(2):
-        assert s[PDRAW][measure][j] >= max(one[measure][j] for one in s.values())
+@pytest.fixture(scope="module")
+def bench_spread():
+    """comparison.md: the four settings on the full bench over the chapter's seeds."""
+    return statistics.seed_spread(workers=2)
 
 
-def test_pr_ripple_above_5hz_exceeds_that_of_pd_with_wc_100(bench_claims):
-    assert np.all(bench_claims.ripple[PR] > bench_claims.ripple[PD100])
+@pytest.fixture(scope="module")
+def bench_checks(bench_spread):
+    return statistics.check(bench_spread)
+
+
+def test_every_claim_of_the_chapter_has_its_expected_verdict():
+    assert sorted(CLAIM_VERDICTS) == sorted(c.key for c in statistics.CLAIMS)
+
+
+@pytest.mark.parametrize("key", list(CLAIM_VERDICTS))
+def test_claim_verdict(bench_checks, key):
+    assert bench_checks[key].verdict == CLAIM_VERDICTS[key]
+
+
+def test_statistics_rest_on_at_least_20_seeds(bench_spread):
+    assert len(bench_spread.seeds) >= 20 and bench_spread.seeds == tuple(range(statistics.SEEDS))
+
+
+def test_paper_peaks_at_80_and_50_hz_lie_outside_the_simulated_intervals(bench_spread):
+    for label, f in ((PD300, 80.0), (PD100, 50.0)):
+        for j in (1, 2):
+            i = statistics.interval(bench_spread.sample("peak_hz", label, j))
+            assert not i.low <= f <= i.high, (label, j)
+
+
+def test_nominal_pd_saturates_joint_2_in_every_run(bench_spread):
+    assert bench_spread.sample("saturation", PD300, 2).min() > 0.01
+    assert bench_spread.sample("saturation", PR, 2).max() == 0.0
+
+
+# comparison.md, "The direction of the circle"
+
+@pytest.fixture(scope="module")
+def bench_checks_ccw():
+    ccw = statistics.seed_spread(reference=sensitivity.counter_clockwise_reference(), workers=2)
+    return ccw, statistics.check(ccw)
+
+
+def test_counter_clockwise_circle_makes_nominal_pd_track_joint_1_better_than_pr(bench_checks, bench_checks_ccw):
+    key = "isi_pd300_less_pr_1"
+    assert bench_checks[key].verdict == OPEN and bench_checks_ccw[1][key].verdict == CONFIRMED
+
+
+def test_the_direction_changes_three_verdicts_all_on_the_isi_of_joint_1(bench_checks, bench_checks_ccw):
+    changed = [k for k in bench_checks if bench_checks[k].verdict != bench_checks_ccw[1][k].verdict]
+    assert changed == ["isi_pd300_less_pr_1", "isi_pd300_similar_pd100_1", "isi_pr_similar_pd300_1"]
+
+
+# comparison.md, "The PD derivative: of the error or of q"
+
+def test_derivative_of_q_multiplies_the_ideal_isi_of_pd(ideal_derivatives):
+    ratio = [ideal_derivatives["q"]["isi"][j] / ideal_derivatives["error"]["isi"][j] for j in range(2)]
+    assert ratio[0] > 5 and 1.2 < ratio[1] < 1.5
+
+
+@pytest.fixture(scope="module")
+def ideal_derivatives():
+    from prr.control import PDG
+    return {d: metrics.summary(simulate(PDG(derivative=d), 25.0)) for d in ("error", "q")}
+
+
+@pytest.fixture(scope="module")
+def bench_derivative_q():
+    return statistics.seed_spread(settings=experiments.SETTINGS[:1], derivative="q", workers=2)
+
+
+@pytest.mark.parametrize("joint", [1, 2])
+def test_on_the_bench_the_derivative_of_e_gives_the_smaller_isi(bench_spread, bench_derivative_q, joint):
+    word = statistics.verdict(bench_spread.sample("isi", PD300, joint),
+                              bench_derivative_q.sample("isi", PD300, joint))
+    assert word == CONFIRMED
+
+
+# comparison.md, "Sensitivity: what the verdicts depend on"
+
+@pytest.fixture(scope="module")
+def bench_sensitivity(bench_spread, bench_checks_ccw):
+    known = {"bench as modelled": bench_spread, "circle counter-clockwise": bench_checks_ccw[0]}
+    return sensitivity.sensitivity(known=known, workers=2)
+
+
+# PR+G's torque power above 10 Hz and its share below 10 Hz against each PD+G; the PD+G plateau.
+NOISE_CLAIMS = [c.key for c in statistics.CLAIMS
+                if (c.measure in ("power_above", "low_share") and c.a == PR) or c.measure == "plateau"]
+
+
+@pytest.mark.parametrize("key", NOISE_CLAIMS)
+def test_the_noise_claims_are_confirmed_under_every_variation(bench_sensitivity, key):
+    assert set(bench_sensitivity.verdicts(key).values()) == {CONFIRMED}
+
+
+@pytest.mark.parametrize("key", ["ripple_pr_less_pd300_1", "ripple_pr_less_pd100_1"])
+def test_the_design_damping_turns_the_ripple_verdict_round(bench_sensitivity, key):
+    v = bench_sensitivity.verdicts(key)
+    assert v["bench as modelled"] == CONTRADICTED and v["plant damping 1 x 2δν"] == CONFIRMED
+
+
+def test_nominal_pd_tracks_joint_2_worse_than_pr_under_every_variation(bench_sensitivity):
+    assert set(bench_sensitivity.verdicts("isi_pd300_less_pr_2").values()) == {CONTRADICTED}
+
+
+def test_sensitivity_uses_the_first_seeds_of_the_chapter(bench_sensitivity):
+    assert bench_sensitivity.seeds == tuple(range(statistics.SENSITIVITY_SEEDS))
+    assert len(bench_sensitivity.checks) == len(sensitivity.variations())
 
 
 # assumptions.md, "Decay rate against the plant's damping"
@@ -573,14 +662,16 @@ def test_ultimate_bound_of_the_bench():
     assert L0 / Ld == pytest.approx(6.8, abs=0.1)
 
 
-def test_simulated_pd_plateau_ratio_is_that_of_the_linear_theory(bench_claims):
+def test_simulated_pd_plateau_ratio_is_that_of_the_linear_theory(bench_spread):
     """comparison.md: the plateau of the simulated PD+G torque spectra falls from omega_c = 300
-    to 100 by the factor ((kP + 300 kD)/(kP + 100 kD))^2 of the linear loop, within 10 % on
-    joint 1; on joint 2 by less, where saturation clips the nominal PD+G's torque."""
+    to 100 by the factor ((kP + 300 kD)/(kP + 100 kD))^2 of the linear loop (median of the
+    per-seed ratios), within 10 % on joint 1; on joint 2 by less, where saturation clips the
+    nominal PD+G's torque."""
     PD300, PD100 = experiments.SETTINGS[0][0], experiments.SETTINGS[1][0]
-    simulated = bench_claims.plateau[PD300] / bench_claims.plateau[PD100]
+    plateau = bench_spread.values["plateau"]
+    simulated = np.median(plateau[PD300] / plateau[PD100], axis=0)
     theory = [(frequency.plateau(Loop.pd(j, 300.0)) / frequency.plateau(Loop.pd(j, 100.0))) ** 2
               for j in range(2)]
     assert simulated[0] == pytest.approx(theory[0], rel=0.10)
     # joint 2: the nominal PD+G saturates the small motor, which clips its torque noise
-    assert simulated[1] < theory[1] and bench_claims.summaries[PD300]["saturation"][1] > 0.01
+    assert simulated[1] < theory[1] and np.median(bench_spread.sample("saturation", PD300, 2)) > 0.01

@@ -1,0 +1,29 @@
+"""Speed of the statistics of the comparison (issue 12 target, `make bench`).
+
+The four controller settings of Section V on the full bench (`prr.hardware.Bench.paper()`),
+25 s each, over `prr.statistics.SEEDS` (20) noise seeds: `prr.statistics.seed_spread`
+with two workers, figures of merit and claim quantities included. Target: at most 30 s
+wall on a 2-core machine (one pass, warm).
+"""
+import time
+
+from prr import statistics
+
+TARGET = 30.0
+
+
+def main():
+    statistics.seed_spread(seeds=2, t_end=2.0, workers=2)        # warm: pool, reference table
+    t0 = time.perf_counter()
+    spread = statistics.seed_spread(workers=2)
+    dt = time.perf_counter() - t0
+    runs = len(spread.seeds) * len(spread.labels)
+    ok = dt <= TARGET
+    print(f"statistics of the comparison, {len(spread.seeds)} seeds x {len(spread.labels)} settings "
+          f"= {runs} runs x 25 s: {dt:.1f} s wall ({1e3 * dt / runs:.0f} ms a run; target <= "
+          f"{TARGET:g} s) {'OK' if ok else 'MISSED'}")
+    return [ok]
+
+
+if __name__ == "__main__":
+    main()
