@@ -140,9 +140,12 @@ def test_the_direction_changes_three_verdicts_all_on_the_isi_of_joint_1(bench_ch
 
 # comparison.md, "The PD derivative: of the error or of q"
 
-def test_derivative_of_q_multiplies_the_ideal_isi_of_pd(ideal_derivatives):
-    ratio = [ideal_derivatives["q"]["isi"][j] / ideal_derivatives["error"]["isi"][j] for j in range(2)]
+def test_derivative_of_q_multiplies_the_ideal_isi_and_peak_error_of_pd(ideal_derivatives):
+    d = ideal_derivatives
+    ratio = [d["q"]["isi"][j] / d["error"]["isi"][j] for j in range(2)]
     assert ratio[0] > 5 and 1.2 < ratio[1] < 1.5
+    peak = [d["q"]["peak_error"][j] / d["error"]["peak_error"][j] for j in range(2)]
+    assert 1.3 < peak[0] < 1.5 and 1.0 < peak[1] < 1.2
 
 
 @pytest.fixture(scope="module")
@@ -157,10 +160,10 @@ def bench_derivative_q():
 
 
 @pytest.mark.parametrize("joint", [1, 2])
-def test_on_the_bench_the_derivative_of_e_gives_the_smaller_isi(bench_spread, bench_derivative_q, joint):
+def test_on_the_bench_the_noise_hides_which_derivative_tracks_better(bench_spread, bench_derivative_q, joint):
     word = statistics.verdict(bench_spread.sample("isi", PD300, joint),
                               bench_derivative_q.sample("isi", PD300, joint))
-    assert word == CONFIRMED
+    assert word == OPEN
 
 
 # comparison.md, "Sensitivity: what the verdicts depend on"
