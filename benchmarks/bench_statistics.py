@@ -5,6 +5,7 @@ The four controller settings of Section V on the full bench (`prr.hardware.Bench
 with two workers, figures of merit and claim quantities included. Target: at most 30 s
 wall on a 2-core machine (one pass, warm).
 """
+import os
 import time
 
 from prr import statistics
@@ -14,14 +15,15 @@ TARGET = 30.0
 
 def main():
     statistics.seed_spread(seeds=2, t_end=2.0, workers=2)        # warm: pool, reference table
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     spread = statistics.seed_spread(workers=2)
-    dt = time.perf_counter() - t0
+    dt, cpu = time.perf_counter() - t0, time.process_time() - c0
     runs = len(spread.seeds) * len(spread.labels)
     ok = dt <= TARGET
     print(f"statistics of the comparison, {len(spread.seeds)} seeds x {len(spread.labels)} settings "
           f"= {runs} runs x 25 s: {dt:.1f} s wall ({1e3 * dt / runs:.0f} ms a run; target <= "
-          f"{TARGET:g} s) {'OK' if ok else 'MISSED'}")
+          f"{TARGET:g} s) {'OK' if ok else 'MISSED'}; this process's CPU {cpu:.1f} s for its half, "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     return [ok]
 
 

@@ -418,8 +418,8 @@ def seed_spread(bench=None, seeds=SEEDS, settings=SETTINGS, t_end=25.0, damping=
     for k in seeds:
         runs = experiments.comparison(replace(bench, seed=k), t_end, settings, damping=damping,
                                       workers=workers, **kwargs)
-        summaries = metrics.summaries(runs)
         claims = experiments.comparison_claims(runs, pr=pr) if pr else None
+        summaries = claims.summaries if claims else metrics.summaries(runs)
         for label in runs:
             for m in MEASURES[:6]:
                 rows[m].setdefault(label, []).append(summaries[label][m])
