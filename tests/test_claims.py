@@ -68,6 +68,84 @@ def test_encoder_alone_costs_pr_more_peak_error_than_pd_on_joint_1(bench_effects
     assert s[BENCH_PR]["peak_error"][0] > s[BENCH_PD]["peak_error"][0]
 
 
+# hardware.md, "Motors and drivers"
+
+@pytest.fixture(scope="module")
+def motor_decay():
+    return experiments.motor_decay()
+
+
+@pytest.fixture(scope="module")
+def motor_power():
+    return experiments.motor_power()
+
+
+def _motor_rest():
+    from prr import motor
+    M = np.diag(TwoLinkArm().M([0.0, 0.0]))
+    J = np.array([m.reflected_inertia for m in motor.PAPER_MOTORS])
+    return motor, M, J
+
+
+def test_paper_torque_limits_are_45_and_3_kg_cm_and_a_37d_motor_stalls_at_a_fifth():
+    motor, _, _ = _motor_rest()
+    assert params.ACTUATORS.tau_max[0] / motor.KG_CM == pytest.approx(45.0, abs=0.05)
+    assert params.ACTUATORS.tau_max[1] / motor.KG_CM == pytest.approx(3.0, abs=0.005)
+    assert 0.15 < motor.POLOLU_37D_24V.stall_torque / params.ACTUATORS.tau_max[0] < 0.25
+
+
+def test_electrical_time_constants_are_about_a_tenth_of_a_sample_or_less():
+    motor, _, _ = _motor_rest()
+    assert max(m.time_constant for m in motor.PAPER_MOTORS) < 0.12 * TS
+
+
+def test_back_emf_supplies_under_a_tenth_of_the_design_damping(assumption_gains):
+    motor, _, _ = _motor_rest()
+    c = motor.damping_rates()
+    assert np.all(c < 0.1 * np.asarray(assumption_gains.damping))
+    q_ref = PaperTrajectory().joint(np.arange(0.0, 25.0, 0.01))[0]
+    assert np.all(motor.damping_rates(q=q_ref) < 0.1 * np.asarray(assumption_gains.damping))
+
+
+def test_design_damping_would_need_motors_over_ten_times_slower(assumption_gains):
+    motor, M, J = _motor_rest()
+    for j, m in enumerate(motor.PAPER_MOTORS):
+        needed = m.stall_torque / (assumption_gains.damping[j] * (M[j] + J[j]))
+        assert m.no_load_speed / needed > 10
+
+
+def test_rotor_of_joint_2_adds_over_40_percent_to_M22_and_of_joint_1_under_2():
+    _, M, J = _motor_rest()
+    assert J[1] / M[1] > 0.4 and J[0] / M[0] < 0.02
+
+
+def test_motor_model_loop_decays_at_under_a_tenth_of_sigma_star(motor_decay):
+    d = motor_decay
+    assert np.all(d.simulated < 0.1 * d.sigma) and np.all(d.simulated < 10.0)
+    np.testing.assert_allclose(d.predicted, d.simulated, rtol=0.15)
+
+
+def test_pr_takes_less_electrical_energy_than_pd_over_20_seeds(motor_power):
+    p = motor_power
+    assert len(p.seeds) >= 20
+    assert p.verdict("electrical") == "confirmed"
+    iv = p.interval("electrical")
+    assert iv[0, 1] / iv[1, 1] > 2
+
+
+def test_electrical_energy_is_almost_all_copper_loss(motor_power):
+    share = motor_power.energy["copper"].sum(2) / motor_power.energy["electrical"].sum(2)
+    assert np.all(share > 0.99)
+
+
+def test_without_encoder_and_noise_both_take_the_same_energy():
+    from prr import motor
+    quiet = hardware.Bench(motor=motor.MotorModel())
+    runs = experiments.run(quiet, [quiet.pd(300.0), quiet.pr()])
+    e = [motor.electrical_power(r).energy["electrical"].sum() for r in runs]
+    assert e[0] == pytest.approx(e[1], rel=0.01)
+
+
 # comparison.md, "Statistics over noise seeds" and "The paper's claims, checked": each
 # verdict of the claims table, from the chapter's statistics (prr.statistics.SEEDS seeds).
 CONFIRMED, CONTRADICTED, OPEN = statistics.VERDICTS
@@ -340,6 +418,11 @@ def test_I2_read_in_g_m2_would_make_link_2_hundreds_of_times_lighter_than_a_rod(
     assert 0.1 < arm_checks.thin_rod_ratio(p, p.I2) < 10     # read in kg m^2: plausible
 
 
+def test_I2_read_in_g_m2_is_1_425th_of_a_rod_not_a_thousandth():
+    p = params.TABLE1
+    assert round(arm_checks.thin_rod_ratio(p, p.I2 * 1e-3)) == 425
+
+
 def test_inertia_matrix_is_positive_definite_over_the_grid(arm_model):
     assert arm_checks.inertia_eigenvalues(arm_model, 61).min() > 1e-3
 
@@ -487,6 +570,84 @@ def test_a_stiffer_pr_design_tracks_better_with_the_same_torques(ideal_runs):
     assert np.abs(fast.tau).max(axis=0) == pytest.approx(np.abs(pr.tau).max(axis=0), rel=1e-2)
 
 
+def test_pd_filtering_q_instead_of_e_doubles_the_rms_error_of_joint_1(ideal_merit):
+    from prr.control import PDG
+    of_q = metrics.tracking_figures(simulate(PDG(derivative="q")))
+    assert of_q["rms_error"][0] / ideal_merit["PD+G"]["rms_error"][0] > 2
+
+
+def test_the_rounded_delays_are_26_and_29_samples():
+    assert [r.samples for r in decay.delay_rounding()] == [26, 29]
+
+
+@pytest.mark.parametrize("joint, root", [(0, 3.670 + 52.781j), (1, 3.410 + 47.957j)])
+def test_the_printed_sign_of_38_puts_a_root_pair_in_the_right_half_plane(joint, root):
+    g = tuning.paper_pr_gains()
+    printed = QuasiPolynomial.pr(g.kP[joint], -g.kR[joint], g.T[joint])
+    top = printed.rightmost_roots(1)
+    assert top.values[0] == pytest.approx(root, abs=1e-3) and top.radius[0] < 1e-6
+    R = printed.radius(0.0)
+    assert printed.count(0.0, R, R) == 2
+    as_16 = QuasiPolynomial.pr(g.kP[joint], g.kR[joint], g.T[joint])
+    assert as_16.count(0.0, as_16.radius(0.0), as_16.radius(0.0)) == 0
+    damped = QuasiPolynomial.pr(g.kP[joint], -g.kR[joint], g.T[joint], g.damping[joint]).rightmost(1)[0]
+    assert -g.sigma[joint] / 2 < damped.real < 0      # stable with 2 delta nu, far from -sigma*
+
+
+def test_the_printed_sign_of_38_diverges_on_the_arm():
+    from prr.simulate import DivergenceError
+    with pytest.raises(DivergenceError) as info:
+        simulate(PRG(sign="(38)"))
+    assert 4.5 < info.value.t < 5.5
+    growth = simulate(PRG(sign="(38)"), t_end=4.0)
+    peaks = [metrics.window_peak(growth, a, a + 1).max() for a in (2, 3)]
+    assert peaks[1] > 10 * peaks[0]
+
+
+def test_pd_poles_with_the_filter_are_those_the_issue_quotes():
+    p300, p100 = (frequency.closed_loop_poles(Loop.pd(0, w)) for w in (300.0, 100.0))
+    assert p300 == pytest.approx([-48.96 + 36.25j, -48.96 - 36.25j, -202.07], abs=0.01)
+    assert p100 == pytest.approx([-32.73 + 78.54j, -32.73 - 78.54j, -34.53], abs=0.01)
+
+
+@pytest.mark.parametrize("joint, rates", [(0, (48.96, 32.73, 35.00)), (1, (41.89, 33.15, 31.50))])
+def test_the_filter_moves_the_pd_decay_rate_from_zeta_omega0(joint, rates):
+    got = [frequency.loop_decay_rate(Loop.pd(joint, w)) for w in (300.0, 100.0, None)]
+    assert got == pytest.approx(list(rates), abs=0.01)
+    assert got[2] == pytest.approx(params.PAPER_PD.zeta[joint] * params.PAPER_PD.omega0[joint])
+    assert got[0] > got[2] > got[1] if joint == 0 else got[0] > got[1] > got[2]
+    sampled = [frequency.loop_decay_rate(Loop.pd(joint, w), TS) for w in (300.0, 100.0)]
+    assert sampled == pytest.approx(got[:2], rel=0.1)
+
+
+@pytest.mark.parametrize("joint", [0, 1])
+def test_on_the_loops_they_close_pd_decays_ten_times_faster_than_pr(joint):
+    pd = frequency.loop_decay_rate(Loop.pd(joint, 300.0))
+    pr = frequency.loop_decay_rate(Loop.pr(joint))
+    pr_sampled = frequency.loop_decay_rate(Loop.pr(joint), TS, delay_mode="linear")
+    assert 9 < pd / pr < 11 and 0 < pr_sampled < pr
+    g = tuning.paper_pr_gains()
+    assert decay.achieved_decay_rate(g.kP[joint], g.kR[joint], g.T[joint], g.damping[joint]) == pytest.approx(g.sigma[joint])
+
+
+@pytest.fixture(scope="module")
+def tracking_bench():
+    runs = experiments.comparison(hardware.Bench.paper(), settings=(experiments.SETTINGS[0], experiments.SETTINGS[3]))
+    return {"PD+G": metrics.tracking_figures(runs["PD+G, wc = 300"]), "PR+G": metrics.tracking_figures(runs["PR+G"])}
+
+
+def test_on_the_bench_pd_torque_reaches_the_limits_and_pr_stays_below(tracking_bench):
+    limit = np.array(params.ACTUATORS.tau_max)
+    assert tracking_bench["PD+G"]["peak_torque"] == pytest.approx(limit)
+    assert np.all(tracking_bench["PR+G"]["peak_torque"] < 0.9 * limit)
+
+
+def test_on_the_bench_errors_are_several_times_the_ideal_ones(tracking_bench, ideal_merit):
+    ratio = np.array([tracking_bench[n]["peak_error"] / ideal_merit[n]["peak_error"] for n in ideal_merit])
+    assert ratio.min() > 3 and ratio.max() < 30
+    assert max(tracking_bench[n]["peak_path_error"] for n in ideal_merit) < 5e-3   # drawn x10
+
+
 # The PR controller chapter.
 
 def test_design_loop_error_falls_more_than_five_decades_in_a_quarter_second(pr_joint1):
@@ -529,6 +690,18 @@ def test_printed_sigma_is_the_rule_truncated():
     printed = [float(text) for _, _, attribute, texts in params.PRINTED_GAINS if attribute == "sigma"
                for text in texts]
     assert np.floor(sigma * 1e3) / 1e3 == pytest.approx(printed, abs=1e-12)
+
+
+@pytest.mark.parametrize("j", [0, 1])
+def test_design_promises_pr_twice_pd_but_the_closed_loops_reverse_the_order(j):
+    from prr import frequency
+    from prr.frequency import Loop
+    pr, pd = tuning.paper_pr_gains(), tuning.paper_pd_gains()
+    design_pd = pd.kD[j] / 2                       # the real part of the roots of (33), zeta < 1
+    assert 1.8 < pr.sigma[j] / design_pd < 2.2
+    closed_pd = frequency.loop_decay_rate(Loop.pd(j, params.PAPER_CUTOFF))
+    closed_pr = frequency.loop_decay_rate(Loop.pr(j))
+    assert closed_pd > 5 * closed_pr > 0
 
 
 # The instructors' chapter.
