@@ -16,7 +16,7 @@ SRC = pathlib.Path(__file__).resolve().parents[1] / "src" / "prr"
 
 LAYERS = [
     ("leaves", {"params", "validate", "progressbar", "tables", "pages"}),
-    ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
+    ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics", "verdicts"}),
     ("analysis", {"regions", "decay", "crossing"}),
     ("robot", {"arm", "arm_checks", "trajectory", "bounds", "motor"}),
     ("control", {"control", "frequency"}),

@@ -147,3 +147,15 @@ def test_seeds_give_different_noise_and_the_same_bench_otherwise(short_spreads):
     from prr import experiments, metrics
     runs = experiments.comparison(Bench.paper(seed=5), 1.5, SETTINGS[2:])
     assert metrics.summary(runs["PR+G"])["isi"] == list(one.values["isi"]["PR+G"][1])
+
+
+def test_the_motor_energy_verdict_is_the_shared_verdict():
+    from prr.experiments import MotorPower
+    energy = np.zeros((20, 2, 2))
+    energy[:, 0, :] = 2.0 + np.linspace(0.0, 1.0, 20)[:, None]          # PD+G
+    for pr, word in ((0.5, CONFIRMED), (1.5, OPEN), (5.0, CONTRADICTED)):
+        energy[:, 1, :] = pr + np.linspace(0.0, 1.0, 20)[:, None]       # PR+G
+        p = MotorPower(("PD+G, wc = 300", "PR+G"), np.arange(20), {"electrical": energy}, {}, {})
+        total = energy.sum(axis=2)
+        assert p.verdict() == word == verdict(total[:, 1], total[:, 0])
+        assert np.allclose(p.interval()[:, 1], np.median(total, axis=0))

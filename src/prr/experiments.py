@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import decay, hardware, metrics, params, tuning, validate
+from . import decay, hardware, metrics, params, tuning, validate, verdicts
 from .arm import TwoLinkArm
 from .control import PDG, PRG
 from .hardware import Bench, LoopDamping
@@ -761,16 +761,15 @@ class MotorPower:
             If `name` is not an energy or `level` is not in (0, 1).
         """
         validate.choice("name", name, tuple(self.energy))
-        level = float(validate.positive("level", level))
-        if not level < 1:
-            raise ValueError(f"level must lie in (0, 1), got {level!r}")
-        total = self.energy[name].sum(axis=2)                    # (s, controllers)
-        lo, hi = 50 * (1 - level), 50 * (1 + level)
-        return np.percentile(total, [lo, 50, hi], axis=0).T
+        one = verdicts.interval(self._totals(name), level)      # of shape (controllers,)
+        return np.column_stack([one.low, one.median, one.high])
+
+    def _totals(self, name):
+        return self.energy[name].sum(axis=2)                     # (seeds, controllers)
 
     def verdict(self, name="electrical"):
         """"confirmed" if PR+G's 90 % interval lies wholly below PD+G's, "contradicted"
-        if wholly above, else "not decided by this bench".
+        if wholly above, else "not decided by this bench" (`prr.verdicts.verdict`).
 
         Parameters
         ----------
@@ -781,12 +780,9 @@ class MotorPower:
         -------
         str
         """
-        (pd_lo, _, pd_hi), (pr_lo, _, pr_hi) = self.interval(name)
-        if pr_hi < pd_lo:
-            return "confirmed"
-        if pr_lo > pd_hi:
-            return "contradicted"
-        return "not decided by this bench"
+        validate.choice("name", name, tuple(self.energy))
+        total = self._totals(name)
+        return verdicts.verdict(total[:, 1], total[:, 0])      # the claim: PR+G < PD+G
 
 
 def motor_power(seeds=range(20), t_end=25.0, model=None):
