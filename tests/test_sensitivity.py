@@ -21,6 +21,7 @@ def test_each_variation_changes_one_thing_from_the_paper_bench():
     assert v["friction x2"].bench.viscous == tuple(2 * d for d in paper.viscous)
     assert v["noise x2"].bench.noise == pytest.approx(2 * paper.noise)
     assert v["circle counter-clockwise"].controller["reference"].reference.path.direction == "counter-clockwise"
+    assert v["motors: rotor inertia, back-EMF, PWM"].bench.motor.rotor
     assert v["model masses x1.2"].controller["model"].params.m1 == pytest.approx(1.2 * TwoLinkArm().params.m1)
 
 

@@ -81,7 +81,8 @@ def run(bench, controller, t_end=25.0, damping=None, **kwargs):
     if damping is not None:
         c = np.multiply(validate.joint_pair("damping", damping, validate.nonnegative),
                         tuning.paper_pr_gains().damping)
-        seams["friction"] = _DampedFriction(seams["friction"], LoopDamping(c, kwargs.get("plant")))
+        plant = seams.get("plant", kwargs.get("plant"))          # a motor model's arm, if any
+        seams["friction"] = _DampedFriction(seams["friction"], LoopDamping(c, plant))
     batch = isinstance(controller, (list, tuple))
     if batch:
         runs = simulate_batch(list(controller), t_end, **seams, **kwargs)

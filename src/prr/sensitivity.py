@@ -1,8 +1,8 @@
 """How the verdicts on the paper's claims move with the unknowns of the test bench.
 
 The paper does not state its plant's damping, its encoder decoding, whether the torque
-waits a sample for its computation, its friction, its noise, the direction of its circle
-or how well its model knows the masses. `variations` lists one change of each from
+waits a sample for its computation, its friction, its noise, the direction of its circle,
+how well its model knows the masses, or its motors' rotor inertia and back-EMF. `variations` lists one change of each from
 `Bench.paper()` (and the paper's controllers); `sensitivity` runs the comparison of
 Section V under each, over `prr.statistics.SENSITIVITY_SEEDS` noise seeds, and gives the
 verdict (`prr.statistics.check`) on every claim of `prr.statistics.CLAIMS`. A claim whose
@@ -23,6 +23,7 @@ from dataclasses import dataclass, field, replace
 from . import hardware, params, statistics, validate
 from .arm import TwoLinkArm
 from .hardware import Bench
+from .motor import MotorModel
 from .trajectory import CartesianPath, PaperTrajectory
 
 __all__ = ["Variation", "variations", "Sensitivity", "sensitivity", "counter_clockwise_reference"]
@@ -82,13 +83,15 @@ def variations():
         `prr.hardware.BENCH_NOISE_COUNTS` of a count); a computation delay of one sample;
         friction off and doubled; the noise halved and doubled; the circle
         counter-clockwise; the controllers' model masses x0.8 and x1.2
-        (`prr.arm.TwoLinkArm.scaled`).
+        (`prr.arm.TwoLinkArm.scaled`); the motor and driver model of `prr.motor`
+        (`MotorModel()`: reflected rotor inertia, back-EMF damping, supply voltage limit
+        and PWM quantization) in place of torque sources.
 
     Examples
     --------
     >>> v = variations()
     >>> v["encoder x1 decoding"].bench.encoder.counts_per_rev, len(v)
-    (300, 12)
+    (300, 13)
     """
     paper = Bench.paper()
     x1 = params.Encoder(ppr=paper.encoder.ppr, decoding=1)
@@ -109,6 +112,7 @@ def variations():
         "circle counter-clockwise": Variation(paper, controller={"reference": counter_clockwise_reference()}),
         "model masses x0.8": Variation(paper, controller={"model": arm.scaled(0.8)}),
         "model masses x1.2": Variation(paper, controller={"model": arm.scaled(1.2)}),
+        "motors: rotor inertia, back-EMF, PWM": Variation(replace(paper, motor=MotorModel())),
     }
 
 
