@@ -34,10 +34,9 @@ from .experiments import SETTINGS
 from .hardware import Bench
 from .verdicts import LEVEL, VERDICTS, Interval, interval, verdict
 
-__all__ = ["SEEDS", "SENSITIVITY_SEEDS", "LEVEL", "MAX_RUNS", "VERDICTS", "MEASURES", "UNITS",
-           "SYMBOLS", "Interval", "formatted",
-           "interval", "verdict", "SeedSpread", "seed_spread", "Claim", "CLAIMS", "ClaimCheck",
-           "check"]
+__all__ = ["SEEDS", "SENSITIVITY_SEEDS", "MAX_RUNS", "MEASURES", "UNITS", "SYMBOLS", "formatted",
+           "SeedSpread", "seed_spread", "Claim", "CLAIMS", "ClaimCheck", "check"]
+# Also here, from prr.verdicts (documented there): LEVEL, VERDICTS, Interval, interval, verdict.
 
 SEEDS = 20
 """Noise seeds (0, 1, ..., SEEDS - 1) behind each statistic of the comparison chapter."""
