@@ -11,7 +11,7 @@
   delay, sampled with interpolated and rounded delay), `rate_curves` (the same against
   the plant's damping), `rightmost_mode` (the slowest root's rate and frequency) and
   `damping_for_rate` (the damping a given decay rate needs);
-* from a response: `peak_decay_rate` (a line through log|e| at its peaks) and
+* from a response: `peak_decay_rate` (a line through ``log|e|`` at its peaks) and
   `envelope_decay_rate` (a line through the log of the running maximum of the tail);
   `weighted_fit_residual` tells whether e(t) e^{st} is a polynomial in t (a multiple
   root at -s).
@@ -160,7 +160,7 @@ def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,
     w_k = -kP e_k + kR e(t_k - T) read from the stored samples.
 
     The exact discretization of the plant over one sample and the delay line form a
-    linear recursion z_(k+1) = A z_k; the decay rate is -ln(max |eig A|) / Ts.
+    linear recursion z_(k+1) = A z_k; the decay rate is ``-ln(max |eig A|) / Ts``.
 
     Parameters
     ----------
@@ -242,9 +242,9 @@ def sampled_decay_rate(kP, kR, T, damping=0.0, sample_time=params.SAMPLE_TIME,
 
 
 def peak_decay_rate(t, e, t_min=0.0):
-    """Exponential decay rate of a decaying oscillation, from the peaks of |e|.
+    """Exponential decay rate of a decaying oscillation, from the peaks of ``|e|``.
 
-    Fits log|e| at its local maxima after `t_min` by a straight line; minus its slope is
+    Fits ``log|e|`` at its local maxima after `t_min` by a straight line; minus its slope is
     the decay rate, the real part of the dominant root pair if that pair dominates.
 
     Parameters
@@ -288,7 +288,7 @@ def peak_decay_rate(t, e, t_min=0.0):
 def envelope_decay_rate(t, e, lo=1e-2, hi=1e-6):
     """Exponential decay rate of a response from the running maximum of its tail.
 
-    The envelope env(t) = max over t' >= t of |e(t')| is fitted by a straight line in
+    The envelope env(t) = max over t' >= t of ``|e(t')|`` is fitted by a straight line in
     log scale where it lies between `hi` and `lo` times its start; minus the slope is
     the rate. Unlike `peak_decay_rate` it needs no oscillation.
 
@@ -312,7 +312,7 @@ def envelope_decay_rate(t, e, lo=1e-2, hi=1e-6):
 
     See Also
     --------
-    peak_decay_rate : the same from the peaks of |e|.
+    peak_decay_rate : the same from the peaks of ``|e|``.
 
     Examples
     --------
@@ -532,7 +532,7 @@ def weighted_fit_residual(t, e, s, degree=2, t_min=0.1):
     Returns
     -------
     float
-        max |fit - e e^{st}| / max |e e^{st}| over t > t_min (least-squares fit).
+        ``max |fit - e e^{st}| / max |e e^{st}|`` over t > t_min (least-squares fit).
 
     See Also
     --------
