@@ -15,14 +15,14 @@ import pytest
 SRC = pathlib.Path(__file__).resolve().parents[1] / "src" / "prr"
 
 LAYERS = [
-    ("leaves", {"params", "validate", "progressbar", "tables", "pages"}),
+    ("leaves", {"params", "validate", "progressbar", "tables", "pages", "files"}),
     ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics", "verdicts"}),
     ("analysis", {"regions", "decay", "crossing"}),
     ("robot", {"arm", "arm_checks", "trajectory", "bounds", "motor"}),
     ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "hardware", "metrics"}),
-    ("experiments", {"experiments", "statistics", "sensitivity"}),
-    ("presentation", {"plots", "widgets", "cli", "__main__"}),
+    ("experiments", {"experiments", "statistics", "sensitivity", "sweep"}),
+    ("presentation", {"plots", "widgets", "tracking_explorer", "cli", "__main__"}),
 ]
 LAYER = {name: i for i, (_, names) in enumerate(LAYERS) for name in names}
 MODULES = sorted(p.stem for p in SRC.glob("*.py") if p.stem != "__init__")
