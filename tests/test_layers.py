@@ -16,12 +16,12 @@ SRC = pathlib.Path(__file__).resolve().parents[1] / "src" / "prr"
 
 LAYERS = [
     ("leaves", {"params", "validate", "progressbar", "tables", "pages", "files"}),
-    ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics"}),
+    ("core maths", {"quasipoly", "rootfinder", "tuning", "symbolic", "dde", "error_dynamics", "verdicts"}),
     ("analysis", {"regions", "decay", "crossing"}),
     ("robot", {"arm", "arm_checks", "trajectory", "bounds", "motor"}),
     ("control", {"control", "frequency"}),
     ("simulation", {"simulate", "kernel", "hardware", "metrics"}),
-    ("experiments", {"experiments", "sweep"}),
+    ("experiments", {"experiments", "statistics", "sensitivity", "sweep"}),
     ("presentation", {"plots", "widgets", "tracking_explorer", "cli", "__main__"}),
 ]
 LAYER = {name: i for i, (_, names) in enumerate(LAYERS) for name in names}

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import decay, hardware, metrics, params, tuning, validate
+from . import decay, hardware, metrics, params, tuning, validate, verdicts
 from .arm import TwoLinkArm
 from .control import PDG, PRG
 from .hardware import Bench, LoopDamping
@@ -47,7 +47,7 @@ SETTINGS = (("PD+G, wc = 300", "pd", 300.0), ("PD+G, wc = 100", "pd", 100.0),
 """The four controller settings of Section V's comparison: (label, controller, omega_c)."""
 
 
-def run(bench, controller, t_end=25.0, **kwargs):
+def run(bench, controller, t_end=25.0, damping=None, **kwargs):
     """Simulate one controller, or a list of them, on a bench.
 
     Parameters
@@ -58,8 +58,13 @@ def run(bench, controller, t_end=25.0, **kwargs):
         One controller gives one run; a list gives a batch (`prr.simulate.simulate_batch`).
     t_end : float
         Length of each run in s.
+    damping : sequence of 2 float, optional
+        A plant damping added to the bench's friction, as fractions (>= 0) of the
+        design's 2 delta nu per joint: `prr.hardware.LoopDamping` with
+        c_i = damping_i x 2 delta_i nu_i of `prr.tuning.paper_pr_gains()`.
     **kwargs
-        Passed to `prr.simulate.simulate` or `simulate_batch` (e.g. ``plant=``, ``q0=``).
+        Passed to `prr.simulate.simulate` or `simulate_batch` (e.g. ``plant=``, ``q0=``,
+        ``workers=`` for a batch).
 
     Returns
     -------
@@ -73,6 +78,11 @@ def run(bench, controller, t_end=25.0, **kwargs):
     if not isinstance(bench, Bench):
         raise TypeError(f"bench must be a prr.hardware.Bench, got {bench!r}")
     seams = bench.seams()
+    if damping is not None:
+        c = np.multiply(validate.joint_pair("damping", damping, validate.nonnegative),
+                        tuning.paper_pr_gains().damping)
+        plant = seams.get("plant", kwargs.get("plant"))          # a motor model's arm, if any
+        seams["friction"] = _DampedFriction(seams["friction"], LoopDamping(c, plant))
     batch = isinstance(controller, (list, tuple))
     if batch:
         runs = simulate_batch(list(controller), t_end, **seams, **kwargs)
@@ -83,7 +93,23 @@ def run(bench, controller, t_end=25.0, **kwargs):
     return runs if batch else runs[0]
 
 
-def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
+class _DampedFriction:
+    """The friction seam: the bench's friction (or none) plus a `LoopDamping`."""
+
+    needs_q = True
+
+    def __init__(self, friction, damping):
+        self.friction, self.damping = friction, damping
+
+    def __call__(self, dq1, dq2, q1, q2):
+        f1, f2 = self.damping(dq1, dq2, q1, q2)
+        if self.friction is None:
+            return f1, f2
+        g1, g2 = self.friction(dq1, dq2)
+        return f1 + g1, f2 + g2
+
+
+def comparison(bench=None, t_end=25.0, settings=SETTINGS, damping=None, workers=1, **kwargs):
     """Run the controller settings of Section V's comparison on a bench.
 
     Parameters
@@ -95,6 +121,11 @@ def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
     settings : sequence of (label, kind, omega_c)
         kind "pd" or "pr"; default `SETTINGS` (PD+G with omega_c = 300, 100, no filter;
         PR+G).
+    damping : sequence of 2 float, optional
+        A plant damping added to the bench's, as fractions of 2 delta nu (see `run`).
+    workers : int
+        Processes sharing the runs (`prr.simulate.simulate_batch`), >= 1; the results do
+        not depend on it.
     **kwargs
         Passed to the controllers (e.g. ``model=arm.scaled(1.2)``).
 
@@ -118,7 +149,7 @@ def comparison(bench=None, t_end=25.0, settings=SETTINGS, **kwargs):
             controllers.append(bench.pr(**kwargs))
         else:
             raise ValueError(f"controller kind must be 'pd' or 'pr', got {kind!r}")
-    runs = run(bench, controllers, t_end)
+    runs = run(bench, controllers, t_end, damping=damping, workers=workers)
     return dict(zip([s[0] for s in settings], runs))
 
 
@@ -731,16 +762,15 @@ class MotorPower:
             If `name` is not an energy or `level` is not in (0, 1).
         """
         validate.choice("name", name, tuple(self.energy))
-        level = float(validate.positive("level", level))
-        if not level < 1:
-            raise ValueError(f"level must lie in (0, 1), got {level!r}")
-        total = self.energy[name].sum(axis=2)                    # (s, controllers)
-        lo, hi = 50 * (1 - level), 50 * (1 + level)
-        return np.percentile(total, [lo, 50, hi], axis=0).T
+        one = verdicts.interval(self._totals(name), level)      # of shape (controllers,)
+        return np.column_stack([one.low, one.median, one.high])
+
+    def _totals(self, name):
+        return self.energy[name].sum(axis=2)                     # (seeds, controllers)
 
     def verdict(self, name="electrical"):
         """"confirmed" if PR+G's 90 % interval lies wholly below PD+G's, "contradicted"
-        if wholly above, else "not decided by this bench".
+        if wholly above, else "not decided by this bench" (`prr.verdicts.verdict`).
 
         Parameters
         ----------
@@ -751,12 +781,9 @@ class MotorPower:
         -------
         str
         """
-        (pd_lo, _, pd_hi), (pr_lo, _, pr_hi) = self.interval(name)
-        if pr_hi < pd_lo:
-            return "confirmed"
-        if pr_lo > pd_hi:
-            return "contradicted"
-        return "not decided by this bench"
+        validate.choice("name", name, tuple(self.energy))
+        total = self._totals(name)
+        return verdicts.verdict(total[:, 1], total[:, 0])      # the claim: PR+G < PD+G
 
 
 def motor_power(seeds=range(20), t_end=25.0, model=None):
