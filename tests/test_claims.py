@@ -933,7 +933,8 @@ def test_tracking_explorer_grid_holds_the_paper_design_and_delta_1_2_mostly_has_
     delta = 0.7, kappa = 196), and with delta = 1.2 most kappa of the grid admit no PR+G
     design (no real triple root of (22))."""
     from prr import params
-    from prr.tracking_explorer import TRACKING_GRID, joint_nu
+    from prr.experiments import joint_nu
+    from prr.tracking_explorer import TRACKING_GRID
     assert 50.0 in TRACKING_GRID["nu"] and 0.7 in TRACKING_GRID["delta"] and 196.0 in TRACKING_GRID["kappa"]
     assert tuple(joint_nu(50.0)) == params.PAPER_PR.nu
     failing = []

@@ -3,8 +3,9 @@ import ipywidgets as w
 import numpy as np
 import pytest
 
-from prr import params, tracking_explorer, tuning
-from prr.tracking_explorer import TrackingExplorer, joint_nu, tracking_runs
+from prr import experiments, params, tracking_explorer, tuning
+from prr.experiments import joint_nu, tracking_runs
+from prr.tracking_explorer import TrackingExplorer
 
 SMALL = {"nu": [50.0], "delta": [0.7, 1.2], "kappa": [0.0, 196.0]}
 
@@ -23,7 +24,7 @@ def test_joint_nu_keeps_the_papers_ratio_exactly():
 
 def test_paper_point_uses_the_papers_gains():
     from prr import hardware
-    controllers = tracking_explorer._controllers(hardware.Bench.paper(), 50.0, 0.7, 196.0)
+    controllers = experiments.design_controllers(hardware.Bench.paper(), 50.0, 0.7, 196.0)
     paper = tuning.pr_gains(params.PAPER_PR.nu, params.PAPER_PR.delta, params.PAPER_PR.kappa)
     got = controllers["pr"].gains
     assert np.array_equal(got.kP, paper.kP) and np.array_equal(got.kR, paper.kR) and np.array_equal(got.T, paper.T)

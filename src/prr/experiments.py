@@ -40,7 +40,7 @@ __all__ = ["SETTINGS", "run", "comparison", "ComparisonClaims", "comparison_clai
            "bench_effects", "effects_one_at_a_time", "largest_change", "mass_scaling",
            "encoder_sweep", "DampingDecay", "damping_decay", "free_swing", "ideal_runs",
            "model_mismatch", "sampling_study", "MotorDecay", "motor_decay", "MotorPower",
-           "motor_power"]
+           "motor_power", "joint_nu", "design_controllers", "tracking_runs"]
 
 SETTINGS = (("PD+G, wc = 300", "pd", 300.0), ("PD+G, wc = 100", "pd", 100.0),
             ("PD+G, no filter", "pd", None), ("PR+G", "pr", None))
@@ -834,3 +834,94 @@ def motor_power(seeds=range(20), t_end=25.0, model=None):
             example, runs = dict(zip(labels, powers)), dict(zip(labels, pair))
     return MotorPower(labels, np.array(seeds), {k: np.array(v) for k, v in energy.items()},
                       example, runs)
+
+
+# --- one design of PD+G and PR+G on a bench (the tracking explorer and dashboard) ---
+def joint_nu(nu):
+    """The natural frequencies of both joints for nu of joint 1: (nu, nu * 45 / 50).
+
+    Parameters
+    ----------
+    nu : float
+        nu of joint 1 in rad/s, > 0.
+
+    Returns
+    -------
+    ndarray, shape (2,)
+        (nu, nu nu2 / nu1) with the paper's nu1 = 50, nu2 = 45; exactly (50, 45) for
+        nu = 50 (the product is formed before the division).
+
+    Raises
+    ------
+    ValueError
+        If nu is not a positive number.
+    """
+    nu = float(validate.positive("nu", nu))
+    nu1, nu2 = params.PAPER_PR.nu
+    return np.array([nu, nu * nu2 / nu1])
+
+
+def tracking_runs(nu, delta, kappa, bench=None, t_end=25.0, omega_c=params.PAPER_CUTOFF):
+    """The PD+G and PR+G runs of one design on the bench.
+
+    Parameters
+    ----------
+    nu : float
+        nu of joint 1 in rad/s, > 0 (joint 2: `joint_nu`); PD+G uses omega0 = nu.
+    delta : float
+        delta of both joints, > 0; PD+G uses zeta = delta.
+    kappa : float
+        kappa of both joints in 1/s^2.
+    bench : prr.hardware.Bench, optional
+        Default `prr.hardware.Bench.paper()`.
+    t_end : float
+        Length of the runs in s; default 25 (the paper's scenario).
+    omega_c : float or None
+        Cut-off of PD+G's dirty derivative in rad/s; default the paper's 300.
+
+    Returns
+    -------
+    dict
+        "pd" and "pr" to `prr.simulate.SimulationResult`.
+
+    Raises
+    ------
+    ValueError
+        If the design admits no gains (see `prr.tuning.pr_gains`).
+    prr.simulate.DivergenceError
+        If a run leaves the simulation's bounds.
+
+    Examples
+    --------
+    >>> runs = tracking_runs(50.0, 0.7, 196.0, t_end=0.2)
+    >>> sorted(runs), float(runs["pr"].t[-1])
+    (['pd', 'pr'], 0.2)
+    """
+    bench = Bench.paper() if bench is None else validate.instance("bench", bench, Bench)
+    controllers = design_controllers(bench, nu, delta, kappa, omega_c)
+    return dict(zip(controllers, run(bench, list(controllers.values()), t_end)))
+
+
+def design_controllers(bench, nu, delta, kappa, omega_c=params.PAPER_CUTOFF):
+    """The bench's PD+G and PR+G controllers of one design.
+
+    Parameters
+    ----------
+    bench : prr.hardware.Bench
+        The bench whose `Bench.pd` and `Bench.pr` build them.
+    nu, delta, kappa, omega_c
+        As in `tracking_runs`.
+
+    Returns
+    -------
+    dict
+        "pd" and "pr" to `prr.control.PDG` and `prr.control.PRG`.
+
+    Raises
+    ------
+    ValueError
+        If the design admits no gains (see `prr.tuning.pr_gains`).
+    """
+    nus = joint_nu(nu)
+    return {"pd": bench.pd(omega_c, gains=tuning.pd_gains(nus, delta)),
+            "pr": bench.pr(gains=tuning.pr_gains(nus, delta, kappa))}

@@ -27,7 +27,7 @@ Examples
 --------
 >>> sorted(TRACKING_GRID)
 ['delta', 'kappa', 'nu']
->>> [float(x) for x in joint_nu(50.0)]
+>>> [float(x) for x in experiments.joint_nu(50.0)]
 [50.0, 45.0]
 """
 import html
@@ -40,7 +40,7 @@ from . import experiments, hardware, metrics, params, plots, progressbar, tuning
 from .simulate import DivergenceError
 from .widgets import _Shared, _compact_png, _linked_stacks, _selection_sliders
 
-__all__ = ["TRACKING_GRID", "MAX_POINTS", "joint_nu", "tracking_runs", "TrackingExplorer",
+__all__ = ["TRACKING_GRID", "MAX_POINTS", "TrackingExplorer",
            "tracking_explorer"]
 
 TRACKING_GRID = {"nu": (35.0, 50.0, 65.0), "delta": (0.5, 0.7, 0.9, 1.2), "kappa": (0.0, 196.0, 400.0)}
@@ -52,78 +52,6 @@ MAX_POINTS = 200
 """Most grid points `TrackingExplorer` precomputes (about 0.4 s and 25 kB each)."""
 
 KEYS = ("nu", "delta", "kappa")
-
-
-def joint_nu(nu):
-    """The natural frequencies of both joints for nu of joint 1: (nu, nu * 45 / 50).
-
-    Parameters
-    ----------
-    nu : float
-        nu of joint 1 in rad/s, > 0.
-
-    Returns
-    -------
-    ndarray, shape (2,)
-        (nu, nu nu2 / nu1) with the paper's nu1 = 50, nu2 = 45; exactly (50, 45) for
-        nu = 50 (the product is formed before the division).
-
-    Raises
-    ------
-    ValueError
-        If nu is not a positive number.
-    """
-    nu = float(validate.positive("nu", nu))
-    nu1, nu2 = params.PAPER_PR.nu
-    return np.array([nu, nu * nu2 / nu1])
-
-
-def tracking_runs(nu, delta, kappa, bench=None, t_end=25.0, omega_c=params.PAPER_CUTOFF):
-    """The PD+G and PR+G runs of one design on the bench.
-
-    Parameters
-    ----------
-    nu : float
-        nu of joint 1 in rad/s, > 0 (joint 2: `joint_nu`); PD+G uses omega0 = nu.
-    delta : float
-        delta of both joints, > 0; PD+G uses zeta = delta.
-    kappa : float
-        kappa of both joints in 1/s^2.
-    bench : prr.hardware.Bench, optional
-        Default `prr.hardware.Bench.paper()`.
-    t_end : float
-        Length of the runs in s; default 25 (the paper's scenario).
-    omega_c : float or None
-        Cut-off of PD+G's dirty derivative in rad/s; default the paper's 300.
-
-    Returns
-    -------
-    dict
-        "pd" and "pr" to `prr.simulate.SimulationResult`.
-
-    Raises
-    ------
-    ValueError
-        If the design admits no gains (see `prr.tuning.pr_gains`).
-    prr.simulate.DivergenceError
-        If a run leaves the simulation's bounds.
-
-    Examples
-    --------
-    >>> runs = tracking_runs(50.0, 0.7, 196.0, t_end=0.2)
-    >>> sorted(runs), float(runs["pr"].t[-1])
-    (['pd', 'pr'], 0.2)
-    """
-    bench = hardware.Bench.paper() if bench is None else validate.instance("bench", bench, hardware.Bench)
-    controllers = _controllers(bench, nu, delta, kappa, omega_c)
-    return dict(zip(controllers, experiments.run(bench, list(controllers.values()), t_end)))
-
-
-def _controllers(bench, nu, delta, kappa, omega_c=params.PAPER_CUTOFF):
-    """The bench's "pd" and "pr" controllers of one design (ValueError if it has no gains)."""
-    nus = joint_nu(nu)
-    return {"pd": bench.pd(omega_c, gains=tuning.pd_gains(nus, delta)),
-            "pr": bench.pr(gains=tuning.pr_gains(nus, delta, kappa))}
 
 
 class TrackingExplorer:
@@ -192,10 +120,10 @@ class TrackingExplorer:
         self.widget = w.VBox([w.HBox(list(self.sliders.values())), self.stack])
 
     def _pane(self, figure, bench, nu, delta, kappa):
-        nus = joint_nu(nu)
+        nus = experiments.joint_nu(nu)
         design = f"nu = {nus[0]:g}, {nus[1]:g} rad/s, delta = {delta:g}, kappa = {kappa:g} 1/s²"
         try:
-            controllers = _controllers(bench, nu, delta, kappa)
+            controllers = experiments.design_controllers(bench, nu, delta, kappa)
             # PD+G does not depend on kappa: one run serves every kappa of (nu, delta).
             if (nu, delta) not in self._pd_runs:
                 self._pd_runs[nu, delta] = experiments.run(bench, controllers["pd"], self.t_end)

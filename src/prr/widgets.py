@@ -485,15 +485,10 @@ class TrackingDashboard:
         prr.simulate.DivergenceError
             If a run leaves the simulation's bounds.
         """
-        ratio = np.array(params.PAPER_PR.nu) / params.PAPER_PR.nu[0]
-        nus = nu * ratio
-        pr_gains = tuning.pr_gains(nus, delta, kappa)
-        pd_gains = tuning.pd_gains(nus, delta)
         bench = hardware.Bench.paper(encoder=params.Encoder(ppr=int(ppr)),
-                                           viscous=tuple(damping * self._inertia))
+                                     viscous=tuple(damping * self._inertia))
         # Compiled (prr.kernel, loaded by __init__), a few milliseconds each.
-        return {"pd": experiments.run(bench, bench.pd(omega_c, gains=pd_gains), self.t_end),
-                "pr": experiments.run(bench, bench.pr(gains=pr_gains), self.t_end)}
+        return experiments.tracking_runs(nu, delta, kappa, bench, self.t_end, omega_c)
 
     def update(self, **settings):
         """Simulate for the slider values (or the given ones) and redraw in place.
