@@ -34,9 +34,8 @@ import html
 
 from IPython.display import display
 import ipywidgets as w
-import numpy as np
 
-from . import experiments, hardware, metrics, params, plots, progressbar, tuning, validate
+from . import experiments, hardware, metrics, params, plots, progressbar, validate
 from .simulate import DivergenceError
 from .widgets import _Shared, _compact_png, _linked_stacks, _selection_sliders
 
