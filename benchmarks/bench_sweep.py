@@ -10,10 +10,8 @@ machinery, on the first 50 runs. CPU seconds per run are printed beside the wall
 on a machine shared with other work the wall-clock scaling says more about the others
 than about the pool.
 
-The runs are 2.5 s long, a tenth of the paper's 25 s scenario: 1,000 full runs take
-about 0.15-0.3 s each here today, 3 to 5 minutes per figure. The 25 s cost per run is
-measured on a few runs and printed; a compiled simulation kernel (issue 15, item 1) will
-make the full length affordable, and then T_END goes back to 25.
+The runs are the paper's full 25 s scenario: with the compiled loop (`prr.kernel`) a run
+costs milliseconds, so 1,000 of them take seconds per figure.
 """
 import os
 import threading
@@ -24,8 +22,8 @@ import psutil
 from prr import experiments, metrics, sweep, tuning
 from prr.hardware import Bench
 
-T_END = 2.5
-"""Length of each run in s (the paper's scenario is 25 s; see the module notes)."""
+T_END = 25.0
+"""Length of each run in s: the paper's scenario."""
 SCALING_TARGET = 1.5
 GRID = {"bench": "paper", "t_end": T_END, "seeds": 10,
         "grid": {"controller": ["pd", "pr"], "nu": [30 + 5 * i for i in range(10)],
@@ -81,8 +79,6 @@ def main():
     specs = sweep.plan(GRID)
     n = len(specs)
     load = os.getloadavg()[0]
-    full, _ = timed(lambda: sweep.sweep(GRID | {"t_end": 25.0, "seeds": 1, "grid": {"controller": ["pd", "pr"]}},
-                                        progress=False))
     dt_loop, _ = timed(lambda: plain_loop(specs[:50]))
     dt1, one = timed(lambda: sweep.sweep(GRID, workers=1, progress=False))
     cpu1 = timed.cpu
@@ -90,8 +86,7 @@ def main():
     cpu2 = timed.cpu
     scaling = dt1 / dt2
     ok = [scaling >= SCALING_TARGET and one.equals(two)]
-    print(f"sweep of {n} runs of {T_END:g} s (a tenth of the paper's 25 s; a 25 s run costs "
-          f"{full / 2:.2f} s here today): load average {load:.1f} on {os.cpu_count()} cores")
+    print(f"sweep of {n} runs of {T_END:g} s: load average {load:.1f} on {os.cpu_count()} cores")
     print(f"  plain loop of run + summary (first 50 runs): {50 / dt_loop:.1f} runs/s")
     print(f"  workers=1 (this process): {n / dt1:.1f} runs/s, {dt1:.1f} s wall, "
           f"{1e3 * cpu1 / n:.1f} ms CPU per run")
