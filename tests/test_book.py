@@ -117,10 +117,15 @@ def test_assumptions_page_states_the_achieved_decay_rate_beside_sigma(built):
 def test_comparison_page_checks_each_claim_with_numbers(built):
     text = page_text("book/comparison")
     claims = text[text.index("The paper’s claims, checked"):]
-    for verdict in ("Partly confirmed", "Confirmed", "Not reproduced", "Contradicted"):
-        assert verdict in claims
+    # The claims table: each row a median with its 90 % interval per side, and a verdict word.
+    table = claims[claims.index("the paper says joint tested"):claims.index("In the text, ISI is in")]
+    rows = re.findall(r"(\d[\d.e+-]* \[[^\]]+\]) (\d[\d.e+-]* \[[^\]]+\]) [^\[\]]{0,20}? ?"
+                      r"(confirmed|contradicted|not decided by this bench)", table)
+    assert len(rows) == table.count(" confirmed") + table.count(" contradicted") + table.count(" not decided") >= 20
+    assert {verdict for *_, verdict in rows} == {"confirmed", "contradicted", "not decided by this bench"}
     # The spectral peaks the paper reports (about 80 and 50 Hz) are compared with computed ones.
-    assert re.search(r"largest peak above 10 Hz is at \d+ Hz for \\\(\\omega_c\\\) = 300 and at \d+ Hz", claims)
+    assert re.search(r"largest peak above 10 Hz lies at \d+ \[\d+, \d+\] Hz for \\\(\\omega_c\\\) = 300 "
+                     r"and at \d+ \[\d+, \d+\] Hz", claims)
 
 
 @pytest.mark.book
