@@ -42,8 +42,9 @@ def test_the_whole_book_pdf_has_every_chapter(built):
     assert data.startswith(b"%PDF-")
     pages = len(re.findall(rb"/Type\s*/Page(?!s)", data))
     strings = " ".join(" ".join(s.split()) for s in pdf_strings(data))
-    # At least a page per chapter, and the chapters' titles in the outline.
-    assert len(toc_files()) + 1 <= pages <= 400
+    # At least a page per chapter (and no runaway output: the book prints to about 470 pages),
+    # and the chapters' titles in the outline.
+    assert len(toc_files()) + 1 <= pages <= 600
     missing = [t for t in chapter_titles() if t not in strings]
     assert missing == []
 
