@@ -77,15 +77,44 @@ def test_equations_and_figures_keep_the_books_numbers(built):
     assert re.search(r"Fig\. B\d+", arm) and "fig-energy" not in arm
 
 
+# Executes one notebook in place in a fresh kernel whose working directory is argv[2].
+EXECUTE = ("import sys, nbformat\n"
+           "from nbclient import NotebookClient\n"
+           "nb = nbformat.read(sys.argv[1], as_version=4)\n"
+           "NotebookClient(nb, timeout=900, kernel_name='python3',\n"
+           "               resources={'metadata': {'path': sys.argv[2]}}).execute()\n"
+           "nbformat.write(nb, sys.argv[1])\n")
+
+
+@pytest.fixture(scope="session")
+def student_runs(built, tmp_path_factory):
+    """Every student edition executed top to bottom, each in a fresh kernel of its own
+    process, outside the repository as a student's download runs; as many at a time as
+    the machine has cores (one notebook keeps one core busy). Name -> (exit status,
+    end of stderr, executed notebook)."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+    from concurrent.futures import ThreadPoolExecutor
+
+    def execute(name):
+        where = tmp_path_factory.mktemp(name.replace("/", "-"))
+        path = where / "notebook.ipynb"
+        shutil.copy(HTML / "_editions" / "student" / f"{name}.ipynb", path)
+        done = subprocess.run([sys.executable, "-c", EXECUTE, str(path), str(where)], cwd=where,
+                              capture_output=True, text=True, timeout=1800)
+        return name, (done.returncode, done.stderr[-3000:], nbformat.read(path, as_version=4))
+
+    with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+        return dict(pool.map(execute, chapters()))
+
+
 @pytest.mark.book
 @pytest.mark.parametrize("name", chapters())
-def test_student_edition_runs_top_to_bottom_in_a_fresh_kernel(built, name, tmp_path):
-    from nbclient import NotebookClient
-
-    notebook = edition(name, "student")
-    # Outside the repository, as a student's download runs.
-    NotebookClient(notebook, timeout=900, kernel_name="python3",
-                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+def test_student_edition_runs_top_to_bottom_in_a_fresh_kernel(student_runs, name):
+    status, stderr, notebook = student_runs[name]
+    assert status == 0, stderr
     errors = [o for c in notebook.cells for o in c.get("outputs", []) if o.get("output_type") == "error"]
     assert errors == []
 

@@ -77,7 +77,8 @@ def test_a_dask_local_cluster_gives_the_same_table_bit_for_bit(in_process):
     assert table.equals(in_process)
 
 
-def test_an_unreachable_scheduler_is_an_oserror_naming_it():
+def test_an_unreachable_scheduler_is_an_oserror_naming_it(monkeypatch):
+    monkeypatch.setattr(sweep, "CONNECT_TIMEOUT", 1.0)
     with pytest.raises(OSError, match="tcp://127.0.0.1:9"):
         sweep.sweep({"t_end": 0.1}, scheduler="tcp://127.0.0.1:9", progress=False)
 

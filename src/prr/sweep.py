@@ -99,14 +99,18 @@ __all__ = ["SweepTable", "load_grid", "plan", "sweep", "run_one", "COLUMNS", "ME
            "MAX_RUNS", "MAX_BYTES", "MAX_WORKERS"]
 
 MAX_RUNS = 100_000
-"""Most runs one sweep may hold (about 4 hours at 0.15 s per run on one core); more is
-refused before starting. Raise it on purpose if you mean it."""
+"""Most runs one sweep may hold; more is
+refused before starting (a run takes milliseconds compiled, about 0.2 s on the plain loop).
+Raise it on purpose if you mean it."""
 
 MAX_BYTES = 256 << 20
 """Most memory the table of one sweep may take (estimated at `ROW_BYTES` per row)."""
 
 MAX_WORKERS = 64
 """Most local worker processes one sweep may start."""
+
+CONNECT_TIMEOUT = 10.0
+"""Seconds to wait for a Dask scheduler before the sweep is refused with an OSError."""
 
 ROW_BYTES = 1024
 """Estimated bytes of one row while a sweep runs: its parameters, results and message."""
@@ -771,7 +775,7 @@ def _on_dask(specs, rows, address, bar):
     import distributed        # only here: the local kinds of execution do not need it
 
     try:
-        client = distributed.Client(address, timeout="10s", set_as_default=False)
+        client = distributed.Client(address, timeout=f"{CONNECT_TIMEOUT}s", set_as_default=False)
     except (OSError, TimeoutError) as error:
         raise OSError(f"cannot reach the Dask scheduler at {address!r}: {error}") from None
     jobs = []
