@@ -96,7 +96,7 @@ from .hardware import Bench
 from .simulate import MAX_STEPS, _check_main_guard, _quiet_worker
 
 __all__ = ["SweepTable", "load_grid", "plan", "sweep", "run_one", "COLUMNS", "MEASURES",
-           "MAX_RUNS", "MAX_BYTES", "MAX_WORKERS"]
+           "MAX_RUNS", "MAX_BYTES", "MAX_WORKERS", "CONNECT_TIMEOUT"]
 
 MAX_RUNS = 100_000
 """Most runs one sweep may hold; more is
