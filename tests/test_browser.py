@@ -77,12 +77,9 @@ def test_navigation_follows_the_table_of_contents(server, browser):
         page.close()
 
 
-@pytest.mark.book
-def test_static_sigma_sliders_change_the_figure(server, browser):
-    """With no kernel, moving nu shows the picture prr computed for the new nu."""
-    from prr import tuning, widgets
-
-    visit = Visit(browser, f"{server}/book/sigma_regions.html")
+def move_nu(visit, screenshot):
+    """Move the page's first "natural frequency" slider one step right, wait for the visible
+    pane's picture to change, screenshot the page; the visible pane before and after."""
     page = visit.page
     try:
         page.wait_for_selector(".widget-image", timeout=20000)
@@ -92,11 +89,20 @@ def test_static_sigma_sliders_change_the_figure(server, browser):
         page.keyboard.press("ArrowRight")
         page.wait_for_function(f"({VISIBLE_PANE})().images[0] !== {before['images'][0]!r}", timeout=5000)
         after = page.evaluate(VISIBLE_PANE)
-        nu_slider.scroll_into_view_if_needed()
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(SCREENSHOTS / "sigma_explorer_after_slider.png"))
+        page.screenshot(path=str(SCREENSHOTS / screenshot), full_page=True)
     finally:
         page.close()
+    return before, after
+
+
+@pytest.mark.book
+def test_static_sigma_sliders_change_the_figure(server, browser):
+    """With no kernel, moving nu shows the picture prr computed for the new nu."""
+    from prr import tuning, widgets
+
+    visit = Visit(browser, f"{server}/book/sigma_regions.html")
+    before, after = move_nu(visit, "sigma_explorer_after_slider.png")
     assert len(before["images"]) == len(after["images"]) == 1
     nus = sorted(set(widgets.EXPLORER_GRID["nu"]) | {50.0})
     new_nu = nus[nus.index(50.0) + 1]
@@ -112,19 +118,7 @@ def test_static_tracking_explorer_slider_changes_the_figure(server, browser):
     from prr import experiments, tracking_explorer
 
     visit = Visit(browser, f"{server}/book/dashboards.html")
-    page = visit.page
-    try:
-        page.wait_for_selector(".widget-image", timeout=20000)
-        before = page.evaluate(VISIBLE_PANE)
-        nu_slider = page.locator(".widget-hslider").filter(has_text="natural frequency").first
-        nu_slider.locator(".noUi-handle").focus()
-        page.keyboard.press("ArrowRight")
-        page.wait_for_function(f"({VISIBLE_PANE})().images[0] !== {before['images'][0]!r}", timeout=5000)
-        after = page.evaluate(VISIBLE_PANE)
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(SCREENSHOTS / "tracking_explorer_after_slider.png"), full_page=True)
-    finally:
-        page.close()
+    before, after = move_nu(visit, "tracking_explorer_after_slider.png")
     assert len(before["images"]) == len(after["images"]) == 1
     nus = sorted(set(tracking_explorer.TRACKING_GRID["nu"]) | {50.0})
     runs = experiments.tracking_runs(nus[nus.index(50.0) + 1], 0.7, 196.0)
