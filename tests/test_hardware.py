@@ -86,6 +86,27 @@ def test_friction_values_and_arrays():
     np.testing.assert_allclose(g1, [f1, 0.0])
 
 
+def test_smooth_sign_is_tanh_to_two_units_of_the_last_place_and_odd():
+    x = np.concatenate([np.linspace(-40.0, 40.0, 40_001), np.geomspace(1e-300, 1e3, 4001),
+                        [0.0, 18.999, 19.0, 19.001, 1e300]])
+    scalar = np.array([hardware.smooth_sign(float(v)) for v in x])
+    tanh = np.array([math.tanh(float(v)) for v in x])
+    assert np.abs(scalar - tanh).max() <= 2 * np.finfo(float).eps          # 4.4e-16
+    # arrays go through numpy's exp, which may be a SIMD one with other last bits
+    assert np.abs(hardware.smooth_sign(x) - scalar).max() <= 2 * np.finfo(float).eps
+    assert np.array_equal(np.array([hardware.smooth_sign(float(-v)) for v in x]), -scalar)
+    assert hardware.smooth_sign(1e300) == 1.0 and hardware.smooth_sign(-19.0) == -1.0
+    assert math.copysign(1.0, hardware.smooth_sign(-0.0)) == -1.0
+    small = np.geomspace(1e-300, 1e-8, 50)                                  # tanh x = x there
+    assert np.abs(hardware.smooth_sign(small) - small).max() <= 2.3e-16
+
+
+def test_friction_refuses_a_smoothing_whose_inverse_overflows():
+    with pytest.raises(ValueError, match=r"smoothing must be >= 1e-300 rad/s, got 1e-310"):
+        Friction(smoothing=1e-310)
+    assert Friction(smoothing=hardware.MIN_SMOOTHING).rate < math.inf
+
+
 def test_friction_slows_a_free_swing():
     free = simulate(PRG(), t_end=1.0, q0=(0.5, 0.0), actuate=Actuator(None), friction=None)
     fric = simulate(PRG(), t_end=1.0, q0=(0.5, 0.0), friction=Friction((0.5, 0.05), (0.0, 0.0)))

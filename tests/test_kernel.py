@@ -305,3 +305,18 @@ def test_every_configuration_runs_one_compiled_version():
         for c in (b.pd(), b.pd(None, derivative="q"), b.pr(), PRG(reference=Rest())):
             simulate(c, 0.1, engine="compiled", **b.seams())
     assert len(kernel.load().signatures) == 1
+
+
+def test_the_kernels_smooth_sign_gives_the_bits_of_the_seams():
+    # The kernel folds the 2 of exp(-2|x|) into the rate and skips the exponential from
+    # |x| = 19 on; both must leave every bit as prr.hardware.smooth_sign(v w) has it.
+    rng = np.random.default_rng(7)
+    for w in (100.0, 1 / 0.003, 1.0, 1e300, 1 / 7e-3):
+        v = np.concatenate([rng.normal(0.0, 30.0 / w, 20_000), rng.normal(0.0, 1.0, 2000),
+                            np.array([0.0, -0.0, 5e-324, -5e-324, 1e-310, 19.0 / w, -19.0 / w,
+                                      np.nextafter(19.0 / w, 0.0), 38.0 / w, 1000.0, -1000.0])])
+        kernel.load()
+        for x in v.tolist():
+            b = hardware.smooth_sign(x * w)
+            for a in (kernel._smooth_sign(x, 2.0 * w), kernel._smooth_sign.py_func(x, 2.0 * w)):
+                assert a == b and math.copysign(1.0, a) == math.copysign(1.0, b), (x, w)

@@ -27,7 +27,7 @@ import numpy as np
 from . import params as _params
 from . import validate
 
-__all__ = ["TwoLinkArm", "lagrangian_model", "SCALAR", "ARRAY", "kernel_math", "batch_constants",
+__all__ = ["TwoLinkArm", "TABLE1_ARM", "lagrangian_model", "SCALAR", "ARRAY", "kernel_math", "batch_constants",
            "mass_entries",
            "mass_times", "gravity", "coriolis_times", "inverse_dynamics", "accelerations"]
 
@@ -608,6 +608,11 @@ def _constants(p, g, rotor=(0.0, 0.0)):
     return k + (c + rotor[1],) if rotor[1] else k
 
 
+TABLE1_ARM = TwoLinkArm()
+"""The default arm (Table 1, D = 0, no rotor), made once: an arm is immutable, and
+`prr.simulate` and `prr.control` take it where none is given rather than building
+(and validating) one per run."""
+
 SCALAR = SimpleNamespace(sin=math.sin, cos=math.cos, sqrt=math.sqrt, atan2=math.atan2, round=round)
 """The functions of the scalar kernels: plain floats, the hot loop of a single run."""
 
@@ -848,8 +853,11 @@ def accelerations(k, D, q1, q2, dq1, dq2, tau1, tau2, m=SCALAR):
     r1, r2 = tau1 - cq1 - g1, tau2 - cq2 - g2
     if D is not None:                    # None: the frictionless arm, two products fewer
         r1, r2 = r1 - D[0] * dq1, r2 - D[1] * dq2
-    det = m11 * m22 - m12 * m12
-    return (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det
+    # One reciprocal: it is computed while r1, r2 are, and the products that follow are
+    # shorter than two divisions at the end of a chain that RK4 repeats four times a
+    # sample (a tenth of a compiled run, `prr.kernel`).
+    inverse = 1.0 / (m11 * m22 - m12 * m12)
+    return (m22 * r1 - m12 * r2) * inverse, (m11 * r2 - m12 * r1) * inverse
 
 
 def lagrangian_model(arm=None):

@@ -48,7 +48,7 @@ import math
 import numpy as np
 
 from . import params, tuning, validate
-from .arm import TwoLinkArm, batch_constants, inverse_dynamics, kernel_math
+from .arm import TABLE1_ARM, TwoLinkArm, batch_constants, inverse_dynamics, kernel_math
 from .trajectory import PaperTrajectory
 
 __all__ = ["Controller", "PDG", "PRG", "DelayLine", "dirty_derivative_coefficients",
@@ -243,7 +243,7 @@ class Controller:
     def __init__(self, sample_time, model, reference, batch=None):
         self.sample_time = float(validate.positive("sample_time", sample_time))
         models = list(model) if isinstance(model, (list, tuple)) else [
-            TwoLinkArm() if model is None else model]
+            TABLE1_ARM if model is None else model]
         if not all(isinstance(m, TwoLinkArm) for m in models):
             raise ValueError("model must be a prr.arm.TwoLinkArm or a list of them")
         if len(models) > 1:

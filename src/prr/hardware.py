@@ -43,7 +43,7 @@ from .control import PDG, PRG
 from .motor import EmfTap, MotorModel
 from .trajectory import PAPER_DURATION, PaperTrajectory
 
-__all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "quantize",
+__all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "quantize", "smooth_sign",
            "effective_damping", "BENCH_FRICTION", "BENCH_NOISE_COUNTS"]
 
 BENCH_FRICTION = {"viscous": (0.02, 0.002), "coulomb": (0.044, 0.0029)}
@@ -271,12 +271,16 @@ class Actuator:
         return np.clip(c1, -L1, L1), np.clip(c2, -L2, L2)
 
 
+MIN_SMOOTHING = 1e-300
+"""Smallest smoothing v_s of `Friction` in rad/s: 1 / v_s must be a finite float."""
+
+
 class Friction:
     """The friction seam of `prr.simulate`: viscous plus (smoothed) Coulomb friction.
 
     f_i = d_i dq_i + fc_i tanh(dq_i / v_s): the sign function of Coulomb friction is
     smoothed over |dq| ~ v_s so that one RK4 step per millisecond integrates it (a
-    sticking arm is not modelled).
+    sticking arm is not modelled). tanh is `smooth_sign`.
 
     Parameters
     ----------
@@ -285,12 +289,12 @@ class Friction:
     coulomb : sequence of 2 float
         fc_i in N m, >= 0.
     smoothing : float
-        v_s in rad/s, > 0.
+        v_s in rad/s, >= `MIN_SMOOTHING`.
 
     Raises
     ------
     ValueError
-        If a friction coefficient is negative or `smoothing` is not > 0.
+        If a friction coefficient is negative or `smoothing` is below `MIN_SMOOTHING`.
 
     See Also
     --------
@@ -306,12 +310,49 @@ class Friction:
     def __init__(self, viscous=(0.0, 0.0), coulomb=(0.0, 0.0), smoothing=0.01):
         self.viscous = validate.joint_pair("viscous", viscous, validate.nonnegative)
         self.coulomb = validate.joint_pair("coulomb", coulomb, validate.nonnegative)
-        self.smoothing = float(validate.positive("smoothing", smoothing))
+        v = validate.positive("smoothing", smoothing)
+        self.smoothing = float(validate.check("smoothing", v, v >= MIN_SMOOTHING,
+                                              f">= {MIN_SMOOTHING:g} rad/s"))
+        # 1 / v_s: a product instead of a division in a chain RK4 runs four times a sample
+        self.rate = 1.0 / self.smoothing
 
     def __call__(self, dq1, dq2):
-        (d1, d2), (c1, c2), v = self.viscous, self.coulomb, self.smoothing
-        tanh = math.tanh if type(dq1) is float or np.ndim(dq1) == 0 else np.tanh
-        return d1 * dq1 + c1 * tanh(dq1 / v), d2 * dq2 + c2 * tanh(dq2 / v)
+        (d1, d2), (c1, c2), w = self.viscous, self.coulomb, self.rate
+        return d1 * dq1 + c1 * smooth_sign(dq1 * w), d2 * dq2 + c2 * smooth_sign(dq2 * w)
+
+
+def smooth_sign(x):
+    """tanh x, the smoothed sign of `Friction`, from one exponential: with e = exp(-2|x|),
+    tanh x = sign(x) (1 - e) / (1 + e).
+
+    The same function as math.tanh to 2 units in the last place of 1 (4.4e-16; a test
+    checks), odd exactly, and free of overflow (e underflows to 0 for large |x|, where
+    the result is exactly +-1). Why not math.tanh: the C library's tanh goes through
+    expm1 and takes about three times as long as its exp, and the friction is evaluated
+    8 times a sample, which was a quarter of a compiled 25 s bench run (`prr.kernel`
+    restates this function and so gives the same bits).
+
+    Parameters
+    ----------
+    x : float or ndarray
+
+    Returns
+    -------
+    float or ndarray
+        tanh x, in [-1, 1].
+
+    Examples
+    --------
+    >>> round(smooth_sign(0.5), 12)
+    0.462117157261
+    >>> smooth_sign(-1e300), smooth_sign(0.0)
+    (-1.0, 0.0)
+    """
+    if type(x) is float or np.ndim(x) == 0:
+        e = math.exp(-2.0 * abs(x))
+        return math.copysign((1.0 - e) / (1.0 + e), x)
+    e = np.exp(-2.0 * np.abs(x))
+    return np.copysign((1.0 - e) / (1.0 + e), x)
 
 
 class LoopDamping:

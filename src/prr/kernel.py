@@ -10,15 +10,17 @@ linear or round), the actuation (`Actuator`: computation delay, saturation; or t
 motor drive `prr.motor.VoltageDrive`: volts, back-EMF compensation through an
 `EmfTap`, supply limit, PWM step), the record, and the RK4 substeps of the plant (26)
 with its viscous D, its reflected rotor inertia and the `Friction` seam (viscous plus
-smoothed Coulomb), torque (11) from the controller's model. The reference is the
-controller's `prr.trajectory.SampledReference` table (or `Rest`).
+smoothed Coulomb, `prr.hardware.smooth_sign`), torque (11) from the controller's model.
+The reference is the controller's `prr.trajectory.SampledReference` table (or `Rest`);
+each row also records the end effector, the reference and the error, which the result
+would otherwise compute from strided columns afterwards.
 
 Anything else (another reference, a table on another grid or shorter than the run,
 `LoopDamping`, custom callables, subclasses, batch controllers) is not covered:
 `unsupported` says why, and `prr.simulate.simulate` then runs its plain loop, the
 readable reference. The tests compare the two bit for bit: the same IEEE operations in
 the same order (numba contracts no multiply-add and reorders nothing without fastmath,
-which is off), and sin, cos, tanh from the same C library as Python's math (LLVM joins
+which is off), and sin, cos, exp from the same C library as Python's math (LLVM joins
 the sin and cos of one angle into one call of the library's sincos, which gives the same
 bits in glibc). One thing differs where numpy's sin and cos are not the C library's (a
 SIMD build of numpy): the end effector x, y, which the kernel computes per sample with
@@ -29,19 +31,25 @@ Why numba, measured here (2 cores shared with other work, Python 3.11, glibc 2.3
 25 s run of `Bench.paper()`, 25,001 samples): the plain loop takes 0.22 s (PD+G) and
 0.25 s (PR+G) on an idle core, and it is already the fast way to write it in Python (a
 loop calling numpy per step takes seconds; the loop is sequential, so numpy cannot
-vectorize it); the kernel takes 6-7 ms of CPU for the loop with every bench effect on
-(3 ms without friction: the loop waits on its 20 sines and cosines and, with friction,
-8 hyperbolic tangents per sample, one after another), 7-9 ms for the whole `simulate`
-call, thirty to fifty times less, which is what makes a dashboard live and a sweep of
+vectorize it); the kernel takes 4.4 ms for the loop with every bench effect on (3.3 ms
+without friction) and 4.7-4.9 ms for the whole `simulate` call. The loop waits: per
+sample 23 calls of the C library (sines, cosines, exponentials) and, four times per
+sample, a chain of dependent operations through the friction, the torque balance and
+the inverse of M(q). What shortened that chain, in both loops alike (so the bits still
+agree): tanh from one exponential (`prr.hardware.smooth_sign`; the C library's tanh
+took three times as long), 1 / v_s and 1 / det M as products (`Friction.rate`,
+`prr.arm.accelerations`), and here the 2 of exp(-2|x|) folded into the rate and no
+exponential where the quotient is exactly 1 (the call took 6-7 ms before). That is
+fifty times less than the plain loop, what makes a dashboard live and a sweep of
 thousands of runs cheap. numba compiles the Python source itself, so the plain loop and
 its twin read alike, and it needs no C compiler or build step at install (Cython or a
 C extension would); it is a wheel on PyPI for the pinned numpy and Python. The price
-is the first call: compiling takes about 4 s (`benchmarks/bench_kernel.py` prints it),
+is the first call: compiling takes 1.5-4 s (`benchmarks/bench_kernel.py` prints it),
 so the compiled code is kept in numba's on-disk cache (``cache=True``, keyed by the
 source's content): in ``__pycache__`` beside this file (ignored by git), or where the
 package directory is read-only in the user's cache directory (or ``NUMBA_CACHE_DIR``);
 where no directory is writable it compiles in memory once per process. From the cache,
-a fresh process loads it in 0.6-0.9 s (importing numba and building its type tables),
+a fresh process loads it in 0.3-0.9 s (importing numba and building its type tables),
 which is why `prr.simulate` loads the kernel only once it pays (`AUTO_COMPILE_AFTER`).
 
 Ctrl-C: compiled code does not look at signals, so a run goes in chunks of `CHUNK`
@@ -98,8 +106,8 @@ Setup = namedtuple("Setup", [
     # PWM step, back-EMF compensation (volts per radian of measured motion a sample)
     "drive", "gv1", "gv2", "kv1", "kv2", "vlimit", "V1", "V2", "pwm", "step1", "step2",
     "compensate", "ev1", "ev2",
-    # friction seam: viscous, Coulomb, smoothing
-    "has_friction", "fd1", "fd2", "fc1", "fc2", "fv",
+    # friction seam: viscous, Coulomb, 2 / smoothing
+    "has_friction", "fd1", "fd2", "fc1", "fc2", "fw",
 ])
 
 
@@ -140,7 +148,7 @@ def load():
         # The loop calls the helpers by their global names: numba compiles them into it
         # (the names are bound to the compiled functions, which keep the Python ones).
         g = globals()
-        for name in ("_accelerations", "_torque", "_loop"):
+        for name in ("_smooth_sign", "_accelerations", "_torque", "_loop"):
             g[name] = jit(getattr(g[name], "py_func", g[name]))
         _COMPILED["loop"] = g["_loop"]
     return _COMPILED["loop"]
@@ -159,8 +167,8 @@ def loaded():
 def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
     # prr.arm.accelerations, term for term; the friction seam first, as simulate's f.
     if s.has_friction:
-        tau1 = tau1 - (s.fd1 * dq1 + s.fc1 * math.tanh(dq1 / s.fv))
-        tau2 = tau2 - (s.fd2 * dq2 + s.fc2 * math.tanh(dq2 / s.fv))
+        tau1 = tau1 - (s.fd1 * dq1 + s.fc1 * _smooth_sign(dq1, s.fw))
+        tau2 = tau2 - (s.fd2 * dq2 + s.fc2 * _smooth_sign(dq2, s.fw))
     b2 = s.b * math.cos(q2)
     m11, m12, m22 = s.a + 2 * b2, s.c + b2, s.m22
     h = s.b * math.sin(q2)
@@ -170,8 +178,21 @@ def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
     r1, r2 = tau1 - cq1 - G1, tau2 - cq2 - G2
     if s.has_D:
         r1, r2 = r1 - s.d1 * dq1, r2 - s.d2 * dq2
-    det = m11 * m22 - m12 * m12
-    return (m22 * r1 - m12 * r2) / det, (m11 * r2 - m12 * r1) / det
+    inverse = 1.0 / (m11 * m22 - m12 * m12)
+    return (m22 * r1 - m12 * r2) * inverse, (m11 * r2 - m12 * r1) * inverse
+
+
+def _smooth_sign(v, w2):
+    # prr.hardware.smooth_sign(v w) for w2 = 2 w, w = 1 / v_s, with the same bits and one
+    # product fewer before the exponential: v w2 is exactly 2 (v w) (doubling is exact),
+    # and v has the sign of v w. From |v w| = 19 on, e < 2^-54: 1 - e and 1 + e round to
+    # 1 and the quotient is exactly 1, so the exponential is skipped (the joints often
+    # move faster than 19 v_s).
+    a = abs(v * w2)
+    if a >= 38.0:
+        return math.copysign(1.0, v)
+    e = math.exp(-a)
+    return math.copysign((1.0 - e) / (1.0 + e), v)
 
 
 def _torque(s, q1, q2, u1, u2):
@@ -253,6 +274,8 @@ def _loop(s, k0, k1, ref, noise, state, count, buf1, buf2, rec):
         q12 = q1 + q2
         row[10] = s.L_1 * math.sin(q1) + s.L_2 * math.sin(q12)
         row[11] = -s.L_1 * math.cos(q1) - s.L_2 * math.cos(q12)
+        # the reference and the error e = q* - q (7), as simulate's result computes them
+        row[12], row[13], row[14], row[15] = r1, r2, r1 - q1, r2 - q2
         if step == s.K:
             break
         for _ in range(s.substeps):   # classical RK4 with the torque held, as in simulate
@@ -373,9 +396,10 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
 
     Returns
     -------
-    data : ndarray, shape (samples, 12)
+    data : ndarray, shape (samples, 16)
         Per sample q1, q2, dq1, dq2, the measured q1, q2, the commanded and the applied
-        torques (the columns `prr.simulate` records), and the end effector's x, y.
+        torques (the columns `prr.simulate` records), the end effector's x, y, the
+        reference q1*, q2* and the error q* - q.
     diverged : tuple or None
         (sample, q1, q2, dq1, dq2): the state after sample `sample` left the bounds;
         None if the run ended normally.
@@ -386,7 +410,7 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     >>> data, diverged = run(PRG(), 3, 1, TwoLinkArm(), (0.0, 0.0), (0.0, 0.0),
     ...                      None, None, None, 100.0, 1000.0)
     >>> data.shape, diverged
-    ((3, 12), None)
+    ((3, 16), None)
     """
     s = _setup(controller, samples, substeps, plant, measure, actuate, friction, q_max, dq_max)
     ref = _table(controller.reference, samples)
@@ -396,7 +420,7 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     state[0:4] = q0[0], q0[1], dq0[0], dq0[1]
     count = np.zeros(4, dtype=np.int64)
     buf1, buf2 = np.zeros(max(s.L1, 1)), np.zeros(max(s.L2, 1))
-    rec = np.empty((samples, 12))
+    rec = np.empty((samples, 16))
     diverged = None
     loop = load()
     for k0 in range(0, samples, CHUNK):
@@ -460,4 +484,4 @@ def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_m
         int(actuate.delay) if actuate is not None else 0, int(saturate), tau1, tau2,
         int(drive), gv1, gv2, kv1, kv2, vlimit, V1, V2, pwm, step1, step2, compensate, ev1, ev2,
         int(friction is not None), fd1, fd2, fc1, fc2,
-        float(friction.smoothing) if friction is not None else 1.0)
+        2.0 * friction.rate if friction is not None else 1.0)

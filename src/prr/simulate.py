@@ -38,7 +38,7 @@ import weakref
 import numpy as np
 
 from . import params, tuning, validate
-from .arm import TwoLinkArm, accelerations, batch_constants, inverse_dynamics, kernel_math
+from .arm import TABLE1_ARM, TwoLinkArm, accelerations, batch_constants, inverse_dynamics, kernel_math
 from .control import Controller
 from .dde import solve_dde
 from .trajectory import PaperTrajectory, SampledReference
@@ -174,7 +174,7 @@ def _reset(obj):
 
 def _plant_constants(plant, batch):
     plants = list(plant) if isinstance(plant, (list, tuple)) else [
-        TwoLinkArm() if plant is None else plant]
+        TABLE1_ARM if plant is None else plant]
     if not all(isinstance(p, TwoLinkArm) for p in plants):
         raise ValueError("plant must be a prr.arm.TwoLinkArm or a list of them")
     if len(plants) > 1 and len(plants) != batch:
@@ -341,36 +341,38 @@ def _diverged(t, q1, q2, dq1, dq2, q_max, dq_max):
 
 
 def _result(t, data, plant, reference, settings):
-    """One SimulationResult from the recorded columns (n, 10), or (n, 12) with the end
-    effector's x, y computed by the compiled loop."""
+    """One SimulationResult from the recorded columns (n, 10), or (n, 16) with the end
+    effector's x, y, the reference and the error computed by the compiled loop (the
+    same operations, done while the row is at hand; the compiled loop runs only on a
+    reference table that holds the run's grid, or at rest)."""
     q, dq, qm, tau_cmd, tau = data[:, 0:2], data[:, 2:4], data[:, 4:6], data[:, 6:8], data[:, 8:10]
-    q_ref = _reference(reference, t)
-    p = data[:, 10:12] if data.shape[1] == 12 else plant.forward_kinematics(q)
-    p_ref = _cartesian_reference(reference, plant, q_ref)
-    return SimulationResult(t, q, dq, q_ref, q_ref - q, tau, tau_cmd, qm, p[:, 0], p[:, 1],
+    n = len(t)
+    on_table = type(reference) is SampledReference and n <= len(reference.t) and (
+        data.shape[1] == 16 or np.array_equal(reference.t[:n], t))
+    if data.shape[1] == 16:
+        p, q_ref, e = data[:, 10:12], data[:, 12:14], data[:, 14:16]
+    else:
+        p = plant.forward_kinematics(q)
+        q_ref = reference.q[:n].copy() if on_table else _reference(reference, t)
+        e = q_ref - q
+    p_ref = _table_path(reference, plant, n) if on_table else plant.forward_kinematics(q_ref)
+    return SimulationResult(t, q, dq, q_ref, e, tau, tau_cmd, qm, p[:, 0], p[:, 1],
                             p_ref[:, 0], p_ref[:, 1], settings)
 
 
 _CARTESIAN = weakref.WeakKeyDictionary()
 
 
-def _cartesian_reference(reference, plant, q_ref):
-    """The plant's forward kinematics of q_ref, kept for the last reference table and arm:
-    every run on the table draws the same reference path."""
-    if not isinstance(reference, SampledReference):
-        return plant.forward_kinematics(q_ref)
-    key = (plant, len(q_ref))
+def _table_path(reference, plant, n):
+    """The plant's forward kinematics of the first n samples of a reference table, kept
+    for the last arm seen with the table: every run on the table draws the same path."""
     kept = _CARTESIAN.get(reference)
-    if kept is None or kept[0] != key or not np.array_equal(kept[1], q_ref):
-        kept = _CARTESIAN[reference] = (key, q_ref.copy(), plant.forward_kinematics(q_ref))
-    return kept[2].copy()
+    if kept is None or kept[0] != plant:
+        kept = _CARTESIAN[reference] = (plant, plant.forward_kinematics(reference.q))
+    return kept[1][:n].copy()
 
 
 def _reference(reference, t):
-    n = len(t)
-    if type(reference) is SampledReference and n <= len(reference.t) and np.array_equal(
-            reference.t[:n], t):
-        return reference.q[:n].copy()         # the table holds q*(t) on this grid
     if hasattr(reference, "joint"):
         return reference.joint(t)[0]
     return np.array([reference.at(ti)[:2] for ti in t])
