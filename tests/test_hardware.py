@@ -227,3 +227,14 @@ def test_seams_work_on_a_vectorized_batch():
         np.testing.assert_allclose(counts, np.round(counts), atol=1e-9)
         assert np.all(np.abs(run.tau) <= LIMITS)
         np.testing.assert_array_equal(run.tau[1:], np.clip(run.tau_cmd[:-1], -LIMITS, LIMITS))
+
+
+def test_loop_damping_adds_the_plants_friction_and_checks_its_arguments():
+    fric = Friction((0.1, 0.2), (0.05, 0.01))
+    plain, both = hardware.LoopDamping((70.0, 63.0)), hardware.LoopDamping((70.0, 63.0), friction=fric)
+    args = (0.3, -0.2, 0.5, 1.0)
+    assert both(*args) == tuple(a + b for a, b in zip(plain(*args), fric(0.3, -0.2)))
+    with pytest.raises(ValueError, match="friction"):
+        hardware.LoopDamping((1.0, 1.0), friction=lambda dq1, dq2: (0.0, 0.0))
+    with pytest.raises(ValueError, match="arm"):
+        hardware.LoopDamping((1.0, 1.0), arm="Table 1")

@@ -144,8 +144,12 @@ class Reading(hardware.EncoderReading):
     """A subclass: it might change the reading, so the plain loop runs it."""
 
 
+class Sticky(hardware.Friction):
+    """A subclass of the friction seam, inside a LoopDamping."""
+
+
 @pytest.mark.parametrize("case, kwargs, controller", [
-    ("LoopDamping", {"friction": hardware.LoopDamping((70.0, 63.0))}, PRG),
+    ("LoopDamping of a subclass", {"friction": hardware.LoopDamping((70.0, 63.0), friction=Sticky())}, PRG),
     ("a callable", {"measure": lambda t, q1, q2: (round(q1, 3), q2)}, PRG),
     ("a subclass of a seam", {"measure": Reading(params.ENCODER)}, PDG),
     ("the exact reference", {}, lambda: PRG(reference=PaperTrajectory())),
@@ -160,6 +164,32 @@ def test_what_the_kernel_does_not_cover_runs_the_plain_loop(case, kwargs, contro
     assert_same(auto, simulate(controller(), 1.0, engine="python", **kwargs))
     with pytest.raises(ValueError, match="engine='compiled' cannot run this simulation: "):
         simulate(controller(), 1.0, engine="compiled", **kwargs)
+
+
+DAMPINGS = {
+    "alone": lambda: hardware.LoopDamping((70.0, 63.0)),
+    "with the bench friction": lambda: hardware.LoopDamping(
+        (17.5, 15.75), friction=hardware.Bench.paper().seams()["friction"]),
+    "of another arm": lambda: hardware.LoopDamping((35.0, 0.0), arm=TwoLinkArm().scaled(1.2)),
+}
+
+
+@pytest.mark.parametrize("damping", DAMPINGS, ids=list(DAMPINGS))
+@pytest.mark.parametrize("make", [lambda b: b.pd(300.0), lambda b: b.pr()], ids=["PD+G", "PR+G"])
+def test_loop_damping_is_covered_bit_for_bit(damping, make):
+    b = hardware.Bench.paper(seed=4)
+    seams = b.seams() | {"friction": DAMPINGS[damping]()}
+    assert kernel.unsupported(make(b), TwoLinkArm(), seams["measure"], seams["actuate"],
+                              seams["friction"], 3001) is None
+    plain, compiled = both(make(b), 3.0, **seams)
+    assert_same(plain, compiled)
+
+
+@pytest.mark.parametrize("motor", [None, MotorModel()], ids=["bench", "motor"])
+def test_the_damping_variations_of_the_sensitivity_study_are_compiled(motor):
+    b = hardware.Bench.paper(motor=motor)
+    plain = experiments.run(b, b.pr(), 4.0, damping=(0.25, 1.0), engine="python")
+    assert_same(plain, experiments.run(b, b.pr(), 4.0, damping=(0.25, 1.0), engine="compiled"))
 
 
 def test_batches_and_workers_give_the_compiled_runs():

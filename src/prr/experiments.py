@@ -82,7 +82,7 @@ def run(bench, controller, t_end=25.0, damping=None, **kwargs):
         c = np.multiply(validate.joint_pair("damping", damping, validate.nonnegative),
                         tuning.paper_pr_gains().damping)
         plant = seams.get("plant", kwargs.get("plant"))          # a motor model's arm, if any
-        seams["friction"] = _DampedFriction(seams["friction"], LoopDamping(c, plant))
+        seams["friction"] = LoopDamping(c, plant, seams["friction"])
     batch = isinstance(controller, (list, tuple))
     if batch:
         runs = simulate_batch(list(controller), t_end, **seams, **kwargs)
@@ -91,22 +91,6 @@ def run(bench, controller, t_end=25.0, damping=None, **kwargs):
     for one in runs:
         one.settings["bench"] = bench
     return runs if batch else runs[0]
-
-
-class _DampedFriction:
-    """The friction seam: the bench's friction (or none) plus a `LoopDamping`."""
-
-    needs_q = True
-
-    def __init__(self, friction, damping):
-        self.friction, self.damping = friction, damping
-
-    def __call__(self, dq1, dq2, q1, q2):
-        f1, f2 = self.damping(dq1, dq2, q1, q2)
-        if self.friction is None:
-            return f1, f2
-        g1, g2 = self.friction(dq1, dq2)
-        return f1 + g1, f2 + g2
 
 
 def comparison(bench=None, t_end=25.0, settings=SETTINGS, damping=None, workers=1, **kwargs):

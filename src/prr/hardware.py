@@ -38,7 +38,7 @@ import math
 import numpy as np
 
 from . import params, validate
-from .arm import ARRAY, SCALAR, TwoLinkArm, mass_times
+from .arm import ARRAY, SCALAR, TABLE1_ARM, TwoLinkArm, mass_times
 from .control import PDG, PRG
 from .motor import EmfTap, MotorModel
 from .trajectory import PAPER_DURATION, PaperTrajectory
@@ -370,11 +370,14 @@ class LoopDamping:
         c_i in 1/s, >= 0.
     arm : prr.arm.TwoLinkArm, optional
         The plant whose M(q) is used (default Table 1).
+    friction : Friction, optional
+        The plant's own friction, added (a bench's: ``Bench.seams()["friction"]``).
 
     Raises
     ------
     ValueError
-        If `damping` is not two values >= 0.
+        If `damping` is not two values >= 0, `arm` is not a `prr.arm.TwoLinkArm` or
+        `friction` is not a `Friction`.
 
     See Also
     --------
@@ -389,14 +392,19 @@ class LoopDamping:
 
     needs_q = True
 
-    def __init__(self, damping, arm=None):
+    def __init__(self, damping, arm=None, friction=None):
         self.damping = validate.joint_pair("damping", damping, validate.nonnegative)
-        self.arm = TwoLinkArm() if arm is None else arm
+        self.arm = TABLE1_ARM if arm is None else validate.instance("arm", arm, TwoLinkArm)
+        self.friction = None if friction is None else validate.instance("friction", friction, Friction)
         self._k = self.arm.constants
 
     def __call__(self, dq1, dq2, q1, q2):
         m = SCALAR if np.ndim(q2) == 0 else ARRAY
-        return mass_times(self._k, q2, self.damping[0] * dq1, self.damping[1] * dq2, m)
+        f1, f2 = mass_times(self._k, q2, self.damping[0] * dq1, self.damping[1] * dq2, m)
+        if self.friction is None:
+            return f1, f2
+        g1, g2 = self.friction(dq1, dq2)
+        return f1 + g1, f2 + g2
 
 
 @dataclass(frozen=True)

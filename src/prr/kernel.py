@@ -10,13 +10,14 @@ linear or round), the actuation (`Actuator`: computation delay, saturation; or t
 motor drive `prr.motor.VoltageDrive`: volts, back-EMF compensation through an
 `EmfTap`, supply limit, PWM step), the record, and the RK4 substeps of the plant (26)
 with its viscous D, its reflected rotor inertia and the `Friction` seam (viscous plus
-smoothed Coulomb, `prr.hardware.smooth_sign`), torque (11) from the controller's model.
+smoothed Coulomb, `prr.hardware.smooth_sign`) or a `LoopDamping` (M(q) diag(c) dq, with
+or without a `Friction`), torque (11) from the controller's model.
 The reference is the controller's `prr.trajectory.SampledReference` table (or `Rest`);
 each row also records the end effector, the reference and the error, which the result
 would otherwise compute from strided columns afterwards.
 
 Anything else (another reference, a table on another grid or shorter than the run,
-`LoopDamping`, custom callables, subclasses, batch controllers) is not covered:
+custom callables, subclasses, batch controllers) is not covered:
 `unsupported` says why, and `prr.simulate.simulate` then runs its plain loop, the
 readable reference. The tests compare the two bit for bit: the same IEEE operations in
 the same order (numba contracts no multiply-add and reorders nothing without fastmath,
@@ -71,7 +72,7 @@ import numpy as np
 
 from .arm import TwoLinkArm
 from .control import PDG, PRG
-from .hardware import Actuator, EncoderReading, Friction
+from .hardware import Actuator, EncoderReading, Friction, LoopDamping
 from .motor import EmfTap, VoltageDrive
 from .trajectory import Rest, SampledReference
 
@@ -108,6 +109,8 @@ Setup = namedtuple("Setup", [
     "compensate", "ev1", "ev2",
     # friction seam: viscous, Coulomb, 2 / smoothing
     "has_friction", "fd1", "fd2", "fc1", "fc2", "fw",
+    # a LoopDamping: c, and the constants a, b, c, M22 of its arm
+    "damped", "lc1", "lc2", "la", "lb", "lc", "lm22",
 ])
 
 
@@ -165,8 +168,18 @@ def loaded():
 
 
 def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
-    # prr.arm.accelerations, term for term; the friction seam first, as simulate's f.
-    if s.has_friction:
+    # prr.arm.accelerations, term for term; the friction seam first, as simulate's f:
+    # a LoopDamping's M(q) diag(c) dq (prr.arm.mass_times), plus the Friction if any.
+    if s.damped:
+        b2 = s.lb * math.cos(q2)
+        m11, m12 = s.la + 2 * b2, s.lc + b2
+        v1, v2 = s.lc1 * dq1, s.lc2 * dq2
+        f1, f2 = m11 * v1 + m12 * v2, m12 * v1 + s.lm22 * v2
+        if s.has_friction:
+            f1 = f1 + (s.fd1 * dq1 + s.fc1 * _smooth_sign(dq1, s.fw))
+            f2 = f2 + (s.fd2 * dq2 + s.fc2 * _smooth_sign(dq2, s.fw))
+        tau1, tau2 = tau1 - f1, tau2 - f2
+    elif s.has_friction:
         tau1 = tau1 - (s.fd1 * dq1 + s.fc1 * _smooth_sign(dq1, s.fw))
         tau2 = tau2 - (s.fd2 * dq2 + s.fc2 * _smooth_sign(dq2, s.fw))
     b2 = s.b * math.cos(q2)
@@ -314,7 +327,8 @@ def unsupported(controller, plant, measure, actuate, friction, samples):
     measure, actuate, friction : object or None
         Covered: None, a `prr.hardware.EncoderReading` (or a `prr.motor.EmfTap` of one,
         or of None, informing `actuate`), a `prr.hardware.Actuator` or
-        `prr.motor.VoltageDrive`, a `prr.hardware.Friction`.
+        `prr.motor.VoltageDrive`, a `prr.hardware.Friction` or a
+        `prr.hardware.LoopDamping` (with a `Friction` or none).
     samples : int
         Samples of the run, t_end / Ts + 1.
 
@@ -347,9 +361,11 @@ def unsupported(controller, plant, measure, actuate, friction, samples):
         if measure.drive is not actuate:
             return "measure is a prr.motor.EmfTap of another drive than actuate"
         measure = measure.measure
+    if type(friction) is LoopDamping:
+        friction = friction.friction
     for name, seam, kinds in (("measure", measure, (EncoderReading,)),
                               ("actuate", actuate, (Actuator, VoltageDrive)),
-                              ("friction", friction, (Friction,))):
+                              ("friction", friction, (Friction, LoopDamping))):
         if seam is not None and type(seam) not in kinds:
             return (f"{name} is a {type(seam).__name__}, not a "
                     + " or ".join(f"{k.__module__}.{k.__name__}" for k in kinds))
@@ -470,6 +486,12 @@ def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_m
     noisy = measure is not None and bool(measure.noise)
     saturate = actuate is not None and actuate.tau_max is not None
     tau1, tau2 = map(float, actuate.tau_max) if saturate else (0.0, 0.0)
+    damped = type(friction) is LoopDamping
+    if damped:
+        (lc1, lc2), (la, lb, lc, lm22, _, _) = friction.damping, _constants(friction.arm.constants)
+        friction = friction.friction
+    else:
+        lc1 = lc2 = la = lb = lc = lm22 = 0.0
     fd1, fd2 = map(float, friction.viscous) if friction is not None else (0.0, 0.0)
     fc1, fc2 = map(float, friction.coulomb) if friction is not None else (0.0, 0.0)
     return Setup(
@@ -484,4 +506,5 @@ def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_m
         int(actuate.delay) if actuate is not None else 0, int(saturate), tau1, tau2,
         int(drive), gv1, gv2, kv1, kv2, vlimit, V1, V2, pwm, step1, step2, compensate, ev1, ev2,
         int(friction is not None), fd1, fd2, fc1, fc2,
-        2.0 * friction.rate if friction is not None else 1.0)
+        2.0 * friction.rate if friction is not None else 1.0,
+        int(damped), float(lc1), float(lc2), la, lb, lc, lm22)
