@@ -215,3 +215,9 @@ def test_plan_checks_a_grid_that_looks_loaded():
         sweep.plan({"bench": "paper", "t_end": 25.0, "seeds": [0], "grid": {"nu": ["x"]}})
     grid = sweep.load_grid(SMALL)
     assert sweep.load_grid(grid) == grid
+
+
+def test_a_long_sweep_loads_the_compiled_loop_up_front_in_each_worker():
+    small = sweep.plan({"bench": "ideal", "t_end": 1.0, "seeds": 4})
+    large = sweep.plan({"bench": "paper", "t_end": 25.0, "seeds": 20})
+    assert not sweep._compiles(small, 1) and sweep._compiles(large, 2) and not sweep._compiles(large, 8)

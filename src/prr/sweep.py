@@ -93,7 +93,8 @@ from . import metrics, params, progressbar, tuning, validate
 from .experiments import run as run_on_bench
 from .files import write_atomically
 from .hardware import Bench
-from .simulate import MAX_STEPS, _check_main_guard, _quiet_worker
+from . import kernel
+from .simulate import AUTO_COMPILE_AFTER, MAX_STEPS, _check_main_guard, _quiet_worker
 
 __all__ = ["SweepTable", "load_grid", "plan", "sweep", "run_one", "COLUMNS", "MEASURES",
            "MAX_RUNS", "MAX_BYTES", "MAX_WORKERS", "CONNECT_TIMEOUT"]
@@ -753,11 +754,30 @@ def _lost(spec, error):
     return _parameters(spec)[1] | _failed(error)
 
 
+def _compiles(specs, workers):
+    """Whether each of `workers` processes running `specs` should load the compiled loop
+    up front: it will simulate more samples than `prr.simulate.AUTO_COMPILE_AFTER`,
+    after which engine="auto" would load it anyway, having first run the plain loop
+    (a second a worker; the results are the same bits either way)."""
+    samples = sum(round(spec["t_end"] / params.SAMPLE_TIME) + 1 for spec in specs)
+    return samples / workers > AUTO_COMPILE_AFTER
+
+
+def _sweep_worker(compile_first):
+    _quiet_worker()
+    if compile_first:
+        try:
+            kernel.load()
+        except ImportError:           # no numba: the plain loop runs every run
+            pass
+
+
 def _on_pool(specs, rows, workers, bar):
     _check_main_guard()
     context = multiprocessing.get_context("forkserver")
     context.set_forkserver_preload(["prr.sweep"])
-    pool = ProcessPoolExecutor(workers, mp_context=context, initializer=_quiet_worker)
+    pool = ProcessPoolExecutor(workers, mp_context=context, initializer=_sweep_worker,
+                               initargs=(_compiles(specs, workers),))
     try:
         jobs = {pool.submit(run_one, spec): i for i, spec in enumerate(specs)}
         for job in as_completed(jobs):
