@@ -1,9 +1,13 @@
 """Shared test set-up: figures are closed after each test, matplotlib draws off-screen,
-the book is built once per session for the tests that read it, and pages are visited
-in Debian's headless Chromium (driven by Playwright) with every request recorded."""
+the book is built once per session for the tests that read it (in the background from
+the start, those tests last), and pages are visited in Debian's headless Chromium
+(driven by Playwright) with every request recorded."""
+import os
 import pathlib
 import shutil
+import signal
 import subprocess
+import tempfile
 import urllib.parse
 
 import hypothesis
@@ -16,8 +20,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
 
-# Property tests draw the same examples on every run, so two runs give identical results.
-hypothesis.settings.register_profile("prr", derandomize=True)
+# Property tests draw the same examples on every run, so two runs give identical results;
+# no deadline: an example's time is not what a unit test asserts (the book builds beside).
+hypothesis.settings.register_profile("prr", derandomize=True, deadline=None)
 hypothesis.settings.load_profile("prr")
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -30,11 +35,52 @@ def close_figures():
     plt.close("all")
 
 
+BOOK_FIXTURES = {"build", "built"}
+BUILD_TIMEOUT = 1800
+_BOOK = {}
+
+
+def _start_build():
+    """`make book` in a process group of its own, its output in temporary files."""
+    if "process" not in _BOOK:
+        out, err = (tempfile.TemporaryFile("w+") for _ in range(2))
+        _BOOK.update(out=out, err=err, process=subprocess.Popen(
+            ["make", "--no-print-directory", "book"], cwd=ROOT, stdout=out, stderr=err,
+            text=True, start_new_session=True))
+    return _BOOK["process"]
+
+
+@pytest.hookimpl(trylast=True)         # after -m and -k have deselected
+def pytest_collection_modifyitems(session, config, items):
+    # The tests that read the built book go last and the build starts now: the other
+    # tests run on the second core while it executes the chapters.
+    book = {id(item) for item in items if BOOK_FIXTURES & set(getattr(item, "fixturenames", ()))}
+    if book and not config.option.collectonly:
+        items[:] = [i for i in items if id(i) not in book] + [i for i in items if id(i) in book]
+        _start_build()
+
+
+def pytest_sessionfinish(session, exitstatus):
+    process = _BOOK.get("process")
+    if process is not None and process.poll() is None:      # stopped early (-x, Ctrl-C)
+        os.killpg(process.pid, signal.SIGTERM)
+        process.wait()
+
+
 @pytest.fixture(scope="session")
 def build():
     """`make book`, the command the README gives a reader; its CompletedProcess."""
-    return subprocess.run(["make", "--no-print-directory", "book"], cwd=ROOT,
-                          capture_output=True, text=True, timeout=1800)
+    process = _start_build()
+    try:
+        process.wait(timeout=BUILD_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        raise
+    output = []
+    for stream in (_BOOK["out"], _BOOK["err"]):
+        stream.seek(0)
+        output.append(stream.read())
+    return subprocess.CompletedProcess(process.args, process.returncode, *output)
 
 
 @pytest.fixture(scope="session")
