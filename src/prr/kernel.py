@@ -343,7 +343,7 @@ def unsupported(controller, plant, measure, actuate, friction, samples):
     >>> print(unsupported(PRG(), TwoLinkArm(), None, None, None, 25001))
     None
     >>> unsupported(PRG(), TwoLinkArm(), None, None, print, 25001)
-    'friction is a builtin_function_or_method, not a prr.hardware.Friction'
+    'friction is a builtin_function_or_method, not a prr.hardware.Friction or prr.hardware.LoopDamping'
     """
     if type(controller) not in (PDG, PRG) or controller.batch is not None:
         return "the controller is not a single prr.control.PDG or PRG"
