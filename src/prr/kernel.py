@@ -142,17 +142,20 @@ def load():
         # the encoder resolution, the friction smoothing and Ts are validated > 0).
         options = {"error_model": "numpy"}
 
-        def jit(function):
+        def jit(function, **more):
             try:
-                return numba.njit(cache=True, **options)(function)
+                return numba.njit(cache=True, **options, **more)(function)
             except RuntimeError:    # numba refuses cache=True when no cache directory is writable
-                return numba.njit(**options)(function)
+                return numba.njit(**options, **more)(function)
 
-        # The loop calls the helpers by their global names: numba compiles them into it
-        # (the names are bound to the compiled functions, which keep the Python ones).
+        # The loop calls the helpers by their global names (bound to the compiled
+        # functions, which keep the Python ones). inline="always" puts their code into
+        # the loop's (numba otherwise calls them, with every live value saved around
+        # each call: a sixth of a run).
         g = globals()
         for name in ("_smooth_sign", "_accelerations", "_torque", "_loop"):
-            g[name] = jit(getattr(g[name], "py_func", g[name]))
+            g[name] = jit(getattr(g[name], "py_func", g[name]),
+                          **({} if name == "_loop" else {"inline": "always"}))
         _COMPILED["loop"] = g["_loop"]
     return _COMPILED["loop"]
 
