@@ -32,17 +32,18 @@ Why numba, measured here (2 cores shared with other work, Python 3.11, glibc 2.3
 25 s run of `Bench.paper()`, 25,001 samples): the plain loop takes 0.22 s (PD+G) and
 0.25 s (PR+G) on an idle core, and it is already the fast way to write it in Python (a
 loop calling numpy per step takes seconds; the loop is sequential, so numpy cannot
-vectorize it); the kernel takes 4.4 ms for the loop with every bench effect on (3.3 ms
-without friction) and 4.7-4.9 ms for the whole `simulate` call. The loop waits: per
-sample 23 calls of the C library (sines, cosines, exponentials) and, four times per
-sample, a chain of dependent operations through the friction, the torque balance and
-the inverse of M(q). What shortened that chain, in both loops alike (so the bits still
-agree): tanh from one exponential (`prr.hardware.smooth_sign`; the C library's tanh
-took three times as long), 1 / v_s and 1 / det M as products (`Friction.rate`,
-`prr.arm.accelerations`), and here the 2 of exp(-2|x|) folded into the rate and no
-exponential where the quotient is exactly 1 (the call took 6-7 ms before). That is
-fifty times less than the plain loop, what makes a dashboard live and a sweep of
-thousands of runs cheap. numba compiles the Python source itself, so the plain loop and
+vectorize it); the kernel takes 4.5 ms for the loop with every bench effect on (3.4
+ms without friction) and 4.7-4.9 ms for the whole `simulate` call, measured while the
+host was slow (one build of the loop measured 4.4 ms and 5.25 ms an hour apart). The loop
+waits: per sample 23 calls of the C library (sines, cosines, exponentials) and, four
+times per sample, a chain of dependent operations through the friction, the torque
+balance and the inverse of M(q). What shortened it, in both loops alike (so the bits
+still agree): tanh from one exponential (`prr.hardware.smooth_sign`; the C library's
+tanh took three times as long), 1 / v_s and 1 / det M as products (`Friction.rate`,
+`prr.arm.accelerations`); and here the 2 of exp(-2|x|) folded into the rate, no
+exponential where the quotient is exactly 1, and the helpers inlined into the loop
+(the whole call took 6-7 ms before). That is fifty times less than the plain loop,
+what makes a dashboard live and a sweep of thousands of runs cheap. numba compiles the Python source itself, so the plain loop and
 its twin read alike, and it needs no C compiler or build step at install (Cython or a
 C extension would); it is a wheel on PyPI for the pinned numpy and Python. The price
 is the first call: compiling takes 1.5-4 s (`benchmarks/bench_kernel.py` prints it),
