@@ -3,6 +3,7 @@
 Moving a slider in the served page makes the live kernel recompute: the figure and the
 line with sigma* change.
 """
+import json
 import os
 import signal
 import socket
@@ -61,7 +62,12 @@ def test_app_serves_live_dashboards(app, browser):
         before = page.evaluate(VISIBLE_PANE)
         page.locator(".widget-hslider").filter(has_text="natural frequency").first.locator(".noUi-handle").focus()
         page.keyboard.press("ArrowRight")
-        page.wait_for_function(f"({VISIBLE_PANE})().images[0] !== {before['images'][0]!r}", timeout=30000)
+        # The figure and its line arrive as two messages: wait for both (under load the
+        # second can come a while after the first).
+        lines = json.dumps(before["lines"])              # a JavaScript array literal
+        page.wait_for_function(f"(p => p.images[0] !== {before['images'][0]!r} && "
+                               f"p.lines.some((line, i) => line !== {lines}[i]))"
+                               f"(({VISIBLE_PANE})())", timeout=30000)
         after = page.evaluate(VISIBLE_PANE)
     finally:
         page.close()

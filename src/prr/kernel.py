@@ -32,27 +32,28 @@ Why numba, measured here (2 cores shared with other work, Python 3.11, glibc 2.3
 25 s run of `Bench.paper()`, 25,001 samples): the plain loop takes 0.22 s (PD+G) and
 0.25 s (PR+G) on an idle core, and it is already the fast way to write it in Python (a
 loop calling numpy per step takes seconds; the loop is sequential, so numpy cannot
-vectorize it); the kernel takes 4.5 ms for the loop with every bench effect on (3.4
-ms without friction) and 4.7-4.9 ms for the whole `simulate` call, measured while the
-host was slow (one build of the loop measured 4.4 ms and 5.25 ms an hour apart). The loop
+vectorize it); the kernel takes 4.5 ms for the loop with every bench effect on (3.4 ms
+without friction) and 4.7-4.9 ms for the whole `simulate` call, measured while the host
+was slow (one build of the loop measured 4.4 ms and 5.25 ms an hour apart). The loop
 waits: per sample 23 calls of the C library (sines, cosines, exponentials) and, four
 times per sample, a chain of dependent operations through the friction, the torque
 balance and the inverse of M(q). What shortened it, in both loops alike (so the bits
 still agree): tanh from one exponential (`prr.hardware.smooth_sign`; the C library's
 tanh took three times as long), 1 / v_s and 1 / det M as products (`Friction.rate`,
 `prr.arm.accelerations`); and here the 2 of exp(-2|x|) folded into the rate, no
-exponential where the quotient is exactly 1, and the helpers inlined into the loop
-(the whole call took 6-7 ms before). That is fifty times less than the plain loop,
-what makes a dashboard live and a sweep of thousands of runs cheap. numba compiles the Python source itself, so the plain loop and
-its twin read alike, and it needs no C compiler or build step at install (Cython or a
-C extension would); it is a wheel on PyPI for the pinned numpy and Python. The price
-is the first call: compiling takes 1.5-4 s (`benchmarks/bench_kernel.py` prints it),
-so the compiled code is kept in numba's on-disk cache (``cache=True``, keyed by the
-source's content): in ``__pycache__`` beside this file (ignored by git), or where the
-package directory is read-only in the user's cache directory (or ``NUMBA_CACHE_DIR``);
-where no directory is writable it compiles in memory once per process. From the cache,
-a fresh process loads it in 0.3-0.9 s (importing numba and building its type tables),
-which is why `prr.simulate` loads the kernel only once it pays (`AUTO_COMPILE_AFTER`).
+exponential where the quotient is exactly 1, and the helpers inlined into the loop (the
+whole call took 6-7 ms before). That is fifty times less than the plain loop, what makes
+a dashboard live and a sweep of thousands of runs cheap. numba compiles the Python
+source itself, so the plain loop and its twin read alike, and it needs no C compiler or
+build step at install (Cython or a C extension would); it is a wheel on PyPI for the
+pinned numpy and Python. The price is the first call: compiling takes 1.5-4 s
+(`benchmarks/bench_kernel.py` prints it), so the compiled code is kept in numba's on-
+disk cache (``cache=True``, keyed by the source's content): in ``__pycache__`` beside
+this file (ignored by git), or where the package directory is read-only in the user's
+cache directory (or ``NUMBA_CACHE_DIR``); where no directory is writable it compiles in
+memory once per process. From the cache, a fresh process loads it in 0.3-0.9 s
+(importing numba and building its type tables), which is why `prr.simulate` loads the
+kernel only once it pays (`AUTO_COMPILE_AFTER`).
 
 Ctrl-C: compiled code does not look at signals, so a run goes in chunks of `CHUNK`
 samples (about 25 ms each) and Python handles a pending Ctrl-C between chunks.
@@ -174,18 +175,20 @@ def loaded():
 def _accelerations(s, q1, q2, dq1, dq2, tau1, tau2):
     # prr.arm.accelerations, term for term; the friction seam first, as simulate's f:
     # a LoopDamping's M(q) diag(c) dq (prr.arm.mass_times), plus the Friction if any.
+    g1 = g2 = 0.0
+    if s.has_friction:
+        g1 = s.fd1 * dq1 + s.fc1 * _smooth_sign(dq1, s.fw)
+        g2 = s.fd2 * dq2 + s.fc2 * _smooth_sign(dq2, s.fw)
     if s.damped:
         b2 = s.lb * math.cos(q2)
         m11, m12 = s.la + 2 * b2, s.lc + b2
         v1, v2 = s.lc1 * dq1, s.lc2 * dq2
         f1, f2 = m11 * v1 + m12 * v2, m12 * v1 + s.lm22 * v2
         if s.has_friction:
-            f1 = f1 + (s.fd1 * dq1 + s.fc1 * _smooth_sign(dq1, s.fw))
-            f2 = f2 + (s.fd2 * dq2 + s.fc2 * _smooth_sign(dq2, s.fw))
+            f1, f2 = f1 + g1, f2 + g2
         tau1, tau2 = tau1 - f1, tau2 - f2
     elif s.has_friction:
-        tau1 = tau1 - (s.fd1 * dq1 + s.fc1 * _smooth_sign(dq1, s.fw))
-        tau2 = tau2 - (s.fd2 * dq2 + s.fc2 * _smooth_sign(dq2, s.fw))
+        tau1, tau2 = tau1 - g1, tau2 - g2
     b2 = s.b * math.cos(q2)
     m11, m12, m22 = s.a + 2 * b2, s.c + b2, s.m22
     h = s.b * math.sin(q2)

@@ -89,11 +89,10 @@ import os
 
 import numpy as np
 
-from . import metrics, params, progressbar, tuning, validate
+from . import kernel, metrics, params, progressbar, tuning, validate
 from .experiments import run as run_on_bench
 from .files import write_atomically
 from .hardware import Bench
-from . import kernel
 from .simulate import AUTO_COMPILE_AFTER, MAX_STEPS, _check_main_guard, _quiet_worker
 
 __all__ = ["SweepTable", "load_grid", "plan", "sweep", "run_one", "COLUMNS", "MEASURES",
