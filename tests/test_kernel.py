@@ -21,21 +21,13 @@ from prr.motor import MotorModel
 from prr.trajectory import PaperTrajectory, Rest
 
 FIELDS = ("t", "q", "dq", "q_ref", "e", "tau", "tau_cmd", "q_measured", "x", "y", "x_ref", "y_ref")
-# The compiled loop computes x, y with the C library's sin and cos, the plain loop with
-# numpy's: the same functions where numpy calls the C library (it does here; a SIMD
-# build of numpy may differ in the last bit, 1e-16 m).
-NUMPY_IS_LIBM = all(np.sin(v) == math.sin(v) and np.cos(v) == math.cos(v)
-                    for v in np.linspace(-4.0, 4.0, 1001).tolist())
 
 
 def assert_same(a, b):
     for name in FIELDS:
         x, y = getattr(a, name), getattr(b, name)
-        if name in ("x", "y") and not NUMPY_IS_LIBM:
-            np.testing.assert_allclose(x, y, rtol=0, atol=1e-12, err_msg=name)
-        else:
-            # equal bits: also -0.0 against 0.0 and NaN where NaN
-            assert x.shape == y.shape and x.tobytes() == y.tobytes(), name
+        # equal bits: also -0.0 against 0.0 and NaN where NaN
+        assert x.shape == y.shape and x.tobytes() == y.tobytes(), name
     assert a.settings.keys() == b.settings.keys()
 
 

@@ -13,8 +13,9 @@ with its viscous D, its reflected rotor inertia and the `Friction` seam (viscous
 smoothed Coulomb, `prr.hardware.smooth_sign`) or a `LoopDamping` (M(q) diag(c) dq, with
 or without a `Friction`), torque (11) from the controller's model.
 The reference is the controller's `prr.trajectory.SampledReference` table (or `Rest`);
-each row also records the end effector, the reference and the error, which the result
-would otherwise compute from strided columns afterwards.
+each row also records the reference and the error, which the result would otherwise
+compute from strided columns afterwards. (The end effector is the result's, computed
+from q when first asked for.)
 
 Anything else (another reference, a table on another grid or shorter than the run,
 custom callables, subclasses, batch controllers) is not covered:
@@ -23,30 +24,27 @@ readable reference. The tests compare the two bit for bit: the same IEEE operati
 the same order (numba contracts no multiply-add and reorders nothing without fastmath,
 which is off), and sin, cos, exp from the same C library as Python's math (LLVM joins
 the sin and cos of one angle into one call of the library's sincos, which gives the same
-bits in glibc). One thing differs where numpy's sin and cos are not the C library's (a
-SIMD build of numpy): the end effector x, y, which the kernel computes per sample with
-the C library and the plain loop afterwards with numpy, to the last bit, 1e-16 m; the
-state, the torques and everything fed back are the same bits whatever numpy does.
+bits in glibc).
 
 Why numba, measured here (2 cores shared with other work, Python 3.11, glibc 2.36, one
 25 s run of `Bench.paper()`, 25,001 samples): the plain loop takes 0.22 s (PD+G) and
 0.25 s (PR+G) on an idle core, and it is already the fast way to write it in Python (a
 loop calling numpy per step takes seconds; the loop is sequential, so numpy cannot
-vectorize it); the kernel takes 4.5 ms for the loop with every bench effect on (3.4 ms
-without friction) and 4.7-4.9 ms for the whole `simulate` call, measured while the host
-was slow (one build of the loop measured 4.4 ms and 5.25 ms an hour apart). The loop
-waits: per sample 23 calls of the C library (sines, cosines, exponentials) and, four
-times per sample, a chain of dependent operations through the friction, the torque
-balance and the inverse of M(q). What shortened it, in both loops alike (so the bits
-still agree): tanh from one exponential (`prr.hardware.smooth_sign`; the C library's
-tanh took three times as long), 1 / v_s and 1 / det M as products (`Friction.rate`,
-`prr.arm.accelerations`); and here the 2 of exp(-2|x|) folded into the rate, no
-exponential where the quotient is exactly 1, and the helpers inlined into the loop (the
-whole call took 6-7 ms before). That is fifty times less than the plain loop, what makes
-a dashboard live and a sweep of thousands of runs cheap. numba compiles the Python
-source itself, so the plain loop and its twin read alike, and it needs no C compiler or
-build step at install (Cython or a C extension would); it is a wheel on PyPI for the
-pinned numpy and Python. The price is the first call: compiling takes 1.5-4 s
+vectorize it); the kernel takes 4.1 ms for the loop with every bench effect on and
+4.3-4.9 ms for the whole `simulate` call, as the host's speed varies (one build of the
+loop measured 4.4 ms and 5.25 ms an hour apart). The loop waits: per sample 19 calls of
+the C library (sines, cosines, exponentials) and, four times per sample, a chain of
+dependent operations through the friction, the torque balance and the inverse of M(q).
+What shortened it, in both loops alike (so the bits still agree): tanh from one
+exponential (`prr.hardware.smooth_sign`; the C library's tanh took three times as long),
+1 / v_s and 1 / det M as products (`Friction.rate`, `prr.arm.accelerations`); and here
+the 2 of exp(-2|x|) folded into the rate, no exponential where the quotient is exactly
+1, the helpers inlined into the loop, and the end effector left to the result until
+asked for (the whole call took 6-7 ms before). That is fifty times less than the plain
+loop, what makes a dashboard live and a sweep of thousands of runs cheap. numba compiles
+the Python source itself, so the plain loop and its twin read alike, and it needs no C
+compiler or build step at install (Cython or a C extension would); it is a wheel on PyPI
+for the pinned numpy and Python. The price is the first call: compiling takes 1.5-4 s
 (`benchmarks/bench_kernel.py` prints it), so the compiled code is kept in numba's on-
 disk cache (``cache=True``, keyed by the source's content): in ``__pycache__`` beside
 this file (ignored by git), or where the package directory is read-only in the user's
@@ -90,9 +88,8 @@ _NO_NOISE.setflags(write=False)
 
 Setup = namedtuple("Setup", [
     "K", "Ts", "substeps", "q_max", "dq_max",
-    # plant (26): TwoLinkArm.constants (M22 = c, or c + J2 with a rotor), its viscous D,
-    # its link lengths
-    "a", "b", "c", "m22", "g1", "g2", "has_D", "d1", "d2", "L_1", "L_2",
+    # plant (26): TwoLinkArm.constants (M22 = c, or c + J2 with a rotor), its viscous D
+    "a", "b", "c", "m22", "g1", "g2", "has_D", "d1", "d2",
     # the controller's model, for the torque (11)
     "ma", "mb", "mc", "mm22", "mg1", "mg2",
     # controller: kind, kP, and kD (PD+G) or kR (PR+G)
@@ -289,13 +286,8 @@ def _loop(s, k0, k1, ref, noise, state, count, buf1, buf2, rec):
         row = rec[step]
         row[0], row[1], row[2], row[3], row[4] = q1, q2, dq1, dq2, m1
         row[5], row[6], row[7], row[8], row[9] = m2, c1, c2, a1, a2
-        # The end effector, TwoLinkArm.forward_kinematics: its sines are those of the
-        # first RK4 stage below, its cosines come with them (one sincos call each).
-        q12 = q1 + q2
-        row[10] = s.L_1 * math.sin(q1) + s.L_2 * math.sin(q12)
-        row[11] = -s.L_1 * math.cos(q1) - s.L_2 * math.cos(q12)
         # the reference and the error e = q* - q (7), as simulate's result computes them
-        row[12], row[13], row[14], row[15] = r1, r2, r1 - q1, r2 - q2
+        row[10], row[11], row[12], row[13] = r1, r2, r1 - q1, r2 - q2
         if step == s.K:
             break
         for _ in range(s.substeps):   # classical RK4 with the torque held, as in simulate
@@ -419,10 +411,10 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
 
     Returns
     -------
-    data : ndarray, shape (samples, 16)
+    data : ndarray, shape (samples, 14)
         Per sample q1, q2, dq1, dq2, the measured q1, q2, the commanded and the applied
-        torques (the columns `prr.simulate` records), the end effector's x, y, the
-        reference q1*, q2* and the error q* - q.
+        torques (the columns `prr.simulate` records), the reference q1*, q2* and the
+        error q* - q.
     diverged : tuple or None
         (sample, q1, q2, dq1, dq2): the state after sample `sample` left the bounds;
         None if the run ended normally.
@@ -433,7 +425,7 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     >>> data, diverged = run(PRG(), 3, 1, TwoLinkArm(), (0.0, 0.0), (0.0, 0.0),
     ...                      None, None, None, 100.0, 1000.0)
     >>> data.shape, diverged
-    ((3, 16), None)
+    ((3, 14), None)
     """
     s = _setup(controller, samples, substeps, plant, measure, actuate, friction, q_max, dq_max)
     ref = _table(controller.reference, samples)
@@ -443,7 +435,7 @@ def run(controller, samples, substeps, plant, q0, dq0, measure, actuate, frictio
     state[0:4] = q0[0], q0[1], dq0[0], dq0[1]
     count = np.zeros(4, dtype=np.int64)
     buf1, buf2 = np.zeros(max(s.L1, 1)), np.zeros(max(s.L2, 1))
-    rec = np.empty((samples, 16))
+    rec = np.empty((samples, 14))
     diverged = None
     loop = load()
     for k0 in range(0, samples, CHUNK):
@@ -504,7 +496,6 @@ def _setup(controller, samples, substeps, plant, measure, actuate, friction, q_m
     return Setup(
         int(samples - 1), float(controller.sample_time), int(substeps), float(q_max), float(dq_max),
         a, b, c, m22, g1, g2, int(D != (0.0, 0.0)), D[0], D[1],
-        float(plant.params.L1), float(plant.params.L2),
         ma, mb, mc, mm22, mg1, mg2,
         kind, kP1, kP2, k1, k2,
         alpha, beta, of_q,

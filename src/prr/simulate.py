@@ -28,6 +28,7 @@ of Robot Manipulators".
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 import ast
+import functools
 import math
 import multiprocessing
 import os
@@ -106,12 +107,14 @@ class SimulationResult:
         Torque the controller asked for (equal to tau on the ideal bench).
     q_measured : ndarray, shape (n, 2)
         The q the controller saw (equal to q on the ideal bench).
-    x, y : ndarray, shape (n,)
-        End-effector position in m.
     x_ref, y_ref : ndarray, shape (n,)
         Reference end-effector position in m.
     settings : dict
         What produced the run: controller settings, plant, sample time, t_end, ...
+    x, y : ndarray, shape (n,)
+        End-effector position in m: the forward kinematics of q by the plant of
+        ``settings`` (Table 1 if none), computed on first use (most runs, in a sweep or
+        a statistic, never look at it; it would be a twelfth of a compiled run).
     """
 
     t: np.ndarray
@@ -122,11 +125,21 @@ class SimulationResult:
     tau: np.ndarray
     tau_cmd: np.ndarray
     q_measured: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
     x_ref: np.ndarray
     y_ref: np.ndarray
     settings: dict = field(default_factory=dict)
+
+    @functools.cached_property
+    def _path(self):
+        return self.settings.get("plant", TABLE1_ARM).forward_kinematics(self.q)
+
+    @property
+    def x(self):
+        return self._path[:, 0]
+
+    @property
+    def y(self):
+        return self._path[:, 1]
 
     def peak_error(self, t_min=0.0):
         """Peak tracking error max |e_i| over t >= t_min, per joint.
@@ -341,23 +354,21 @@ def _diverged(t, q1, q2, dq1, dq2, q_max, dq_max):
 
 
 def _result(t, data, plant, reference, settings):
-    """One SimulationResult from the recorded columns (n, 10), or (n, 16) with the end
-    effector's x, y, the reference and the error computed by the compiled loop (the
-    same operations, done while the row is at hand; the compiled loop runs only on a
-    reference table that holds the run's grid, or at rest)."""
+    """One SimulationResult from the recorded columns (n, 10), or (n, 14) with the
+    reference and the error recorded by the compiled loop (the same operations, done
+    while the row is at hand; the compiled loop runs only on a reference table that
+    holds the run's grid, or at rest)."""
     q, dq, qm, tau_cmd, tau = data[:, 0:2], data[:, 2:4], data[:, 4:6], data[:, 6:8], data[:, 8:10]
     n = len(t)
     on_table = type(reference) is SampledReference and n <= len(reference.t) and (
-        data.shape[1] == 16 or np.array_equal(reference.t[:n], t))
-    if data.shape[1] == 16:
-        p, q_ref, e = data[:, 10:12], data[:, 12:14], data[:, 14:16]
+        data.shape[1] == 14 or np.array_equal(reference.t[:n], t))
+    if data.shape[1] == 14:
+        q_ref, e = data[:, 10:12], data[:, 12:14]
     else:
-        p = plant.forward_kinematics(q)
         q_ref = reference.q[:n].copy() if on_table else _reference(reference, t)
         e = q_ref - q
     p_ref = _table_path(reference, plant, n) if on_table else plant.forward_kinematics(q_ref)
-    return SimulationResult(t, q, dq, q_ref, e, tau, tau_cmd, qm, p[:, 0], p[:, 1],
-                            p_ref[:, 0], p_ref[:, 1], settings)
+    return SimulationResult(t, q, dq, q_ref, e, tau, tau_cmd, qm, p_ref[:, 0], p_ref[:, 1], settings)
 
 
 _CARTESIAN = weakref.WeakKeyDictionary()
