@@ -32,10 +32,10 @@ Why numba, measured here (2 cores shared with other work, Python 3.11, glibc 2.3
 loop calling numpy per step takes seconds; the loop is sequential, so numpy cannot
 vectorize it); the kernel takes 4.1 ms for the loop with every bench effect on and
 4.3-4.9 ms for the whole `simulate` call, as the host's speed varies (one build of the
-loop measured 4.4 ms and 5.25 ms an hour apart). The loop waits: per sample 19 calls of
-the C library (sines, cosines, exponentials) and, four times per sample, a chain of
-dependent operations through the friction, the torque balance and the inverse of M(q).
-What shortened it, in both loops alike (so the bits still agree): tanh from one
+loop measured 4.4 ms and 5.25 ms an hour apart). The loop waits: per sample up to 23
+calls of the C library (sines, cosines, exponentials) and, four times per sample, a
+chain of dependent operations through the friction, the torque balance and the inverse
+of M(q). What shortened it, in both loops alike (so the bits still agree): tanh from one
 exponential (`prr.hardware.smooth_sign`; the C library's tanh took three times as long),
 1 / v_s and 1 / det M as products (`Friction.rate`, `prr.arm.accelerations`); and here
 the 2 of exp(-2|x|) folded into the rate, no exponential where the quotient is exactly
