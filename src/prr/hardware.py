@@ -40,7 +40,7 @@ import numpy as np
 from . import params, validate
 from .arm import ARRAY, SCALAR, TABLE1_ARM, TwoLinkArm, mass_times
 from .control import PDG, PRG
-from .motor import EmfTap, MotorModel
+from .motor import EmfTap, MotorModel, saturate
 from .trajectory import PAPER_DURATION, PaperTrajectory
 
 __all__ = ["Bench", "EncoderReading", "Actuator", "Friction", "LoopDamping", "quantize", "smooth_sign",
@@ -264,11 +264,7 @@ class Actuator:
                 c1, c2 = pending
         if self.tau_max is None:
             return c1, c2
-        L1, L2 = self.tau_max
-        if type(c1) is float or np.ndim(c1) == 0:
-            return (L1 if c1 > L1 else -L1 if c1 < -L1 else c1,
-                    L2 if c2 > L2 else -L2 if c2 < -L2 else c2)
-        return np.clip(c1, -L1, L1), np.clip(c2, -L2, L2)
+        return saturate(c1, c2, self.tau_max)
 
 
 MIN_SMOOTHING = 1e-300

@@ -60,7 +60,7 @@ import numpy as np
 from . import params, validate
 from .arm import TwoLinkArm, mass_entries, ARRAY
 
-__all__ = ["DCMotor", "MotorModel", "VoltageDrive", "EmfTap", "Power", "damping_rates",
+__all__ = ["DCMotor", "MotorModel", "VoltageDrive", "EmfTap", "Power", "damping_rates", "saturate",
            "electrical_power", "PAPER_MOTORS", "POLOLU_37D_24V", "KG_CM", "RPM"]
 
 KG_CM = 0.0980665
@@ -378,6 +378,36 @@ class MotorModel:
                             compensation=self.compensation, sample_time=sample_time)
 
 
+def saturate(x1, x2, limits):
+    """Each joint's value clipped to [-L_i, L_i]: a torque at the motor limits, a voltage
+    at the supply (`VoltageDrive`, `prr.hardware.Actuator`).
+
+    Floats are compared (no numpy call in the plain loop of a single run); arrays, a
+    batch's, go through np.clip.
+
+    Parameters
+    ----------
+    x1, x2 : float or ndarray
+        The values of joints 1 and 2.
+    limits : tuple of 2 float
+        L_1, L_2, > 0.
+
+    Returns
+    -------
+    tuple of 2 float or ndarray
+
+    Examples
+    --------
+    >>> saturate(5.0, -0.5, (4.412, 0.294))
+    (4.412, -0.294)
+    """
+    L1, L2 = limits
+    if type(x1) is float or np.ndim(x1) == 0:
+        return (L1 if x1 > L1 else -L1 if x1 < -L1 else x1,
+                L2 if x2 > L2 else -L2 if x2 < -L2 else x2)
+    return np.clip(x1, -L1, L1), np.clip(x2, -L2, L2)
+
+
 class VoltageDrive:
     """The actuation seam with the motor drive: torque command -> voltage -> torque.
 
@@ -454,28 +484,17 @@ class VoltageDrive:
             self._pending = (c1, c2)
             if pending is not None:
                 c1, c2 = pending
-        scalar = type(c1) is float or np.ndim(c1) == 0
         if self.tau_max is not None:
-            L1, L2 = self.tau_max
-            if scalar:
-                c1 = L1 if c1 > L1 else -L1 if c1 < -L1 else c1
-                c2 = L2 if c2 > L2 else -L2 if c2 < -L2 else c2
-            else:
-                c1, c2 = np.clip(c1, -L1, L1), np.clip(c2, -L2, L2)
+            c1, c2 = saturate(c1, c2, self.tau_max)
         v1, v2 = self._g[0] * c1, self._g[1] * c2
         if self.compensation and self._prev is not None:
             v1 = v1 + self._e[0] * (self._last[0] - self._prev[0])
             v2 = v2 + self._e[1] * (self._last[1] - self._prev[1])
         if self.voltage_limit:
-            V1, V2 = self._v
-            if scalar:
-                v1 = V1 if v1 > V1 else -V1 if v1 < -V1 else v1
-                v2 = V2 if v2 > V2 else -V2 if v2 < -V2 else v2
-            else:
-                v1, v2 = np.clip(v1, -V1, V1), np.clip(v2, -V2, V2)
+            v1, v2 = saturate(v1, v2, self._v)
         if self.pwm:
             s1, s2 = self._step
-            floor = math.floor if scalar else np.floor
+            floor = math.floor if type(v1) is float or np.ndim(v1) == 0 else np.floor
             v1, v2 = floor(v1 / s1 + 0.5) * s1, floor(v2 / s2 + 0.5) * s2
         return self._k[0] * v1, self._k[1] * v2
 
